@@ -1,0 +1,65 @@
+#pragma once
+/// @file Pose2.h
+/// A planar pose (x, y, θ) and the closed-form motion of a car along a circular arc or a
+/// straight line: the kinematics shared by the Dubins, Reeds–Shepp and unicycle systems.
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace kinosteer
+{
+    /// A pose in SE(2): position (x, y) in metres and heading θ in radians.
+    struct Pose2
+    {
+        double x{0.0};
+        double y{0.0};
+        double theta{0.0};
+    };
+
+    /// True when x, y and θ are all finite.
+    inline bool isFinite(const Pose2 &p)
+    {
+        return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
+    }
+
+    /// Throws std::invalid_argument naming @p what when @p p has a NaN or infinite entry.
+    void requireFinite(const Pose2 &p, const char *what);
+
+    /// Formats a pose as "(x, y, θ)" with full precision, for messages.
+    std::string toString(const Pose2 &p);
+
+    /// sin(h)/h, accurate for all h (series below 1e-4, where the direct form loses digits).
+    inline double sinc(double h)
+    {
+        if (std::fabs(h) < 1e-4)
+        {
+            const double h2 = h * h;
+            return 1.0 - h2 / 6.0 * (1.0 - h2 / 20.0);
+        }
+        return std::sin(h) / h;
+    }
+
+    /// Pose after driving a signed arc length @p s with constant curvature @p kappa
+    /// (1/m, positive = left) from @p p. Closed form, no integration:
+    /// Δθ = κs, and the chord has length s·sinc(Δθ/2) in direction θ + Δθ/2.
+    /// Valid for κ = 0 (straight line) and for negative s (driving in reverse).
+    inline Pose2 advanceArc(const Pose2 &p, double kappa, double s)
+    {
+        const double dtheta = kappa * s;
+        const double half = 0.5 * dtheta;
+        const double chord = s * sinc(half);
+        const double dir = p.theta + half;
+        return Pose2{p.x + chord * std::cos(dir), p.y + chord * std::sin(dir), p.theta + dtheta};
+    }
+
+    /// Expresses @p goal in the frame of @p start (translation then rotation by −θ_start).
+    inline Pose2 toLocalFrame(const Pose2 &start, const Pose2 &goal)
+    {
+        const double dx = goal.x - start.x;
+        const double dy = goal.y - start.y;
+        const double c = std::cos(start.theta);
+        const double s = std::sin(start.theta);
+        return Pose2{c * dx + s * dy, -s * dx + c * dy, goal.theta - start.theta};
+    }
+}  // namespace kinosteer

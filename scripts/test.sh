@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds Kinosteer, and runs the whole test suite (ctest),
+# then the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer.
+#   bash scripts/test.sh            # both builds
+#   KINOSTEER_SKIP_SANITIZE=1 bash scripts/test.sh   # the normal build only
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+bash "$root/scripts/install-deps.sh"
+jobs="${KINOSTEER_JOBS:-$(nproc)}"
+
+echo "== release build and tests"
+cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
+cmake --build "$root/build" -j "$jobs"
+(cd "$root/build" && ctest --output-on-failure -j "$jobs")
+
+if [ "${KINOSTEER_SKIP_SANITIZE:-0}" != "1" ]; then
+  echo "== ASan+UBSan build and tests"
+  cmake -S "$root" -B "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINOSTEER_SANITIZE=ON \
+        -DKINOSTEER_BUILD_BENCHMARKS=OFF
+  cmake --build "$root/build-sanitize" -j "$jobs"
+  (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+     ctest --output-on-failure -j "$jobs")
+fi

@@ -1,0 +1,88 @@
+#pragma once
+// The subcommand registry of kinosteer_analyze. Each subcommand lives in its own
+// src/cli/Cmd*.cpp and registers itself with a static RegisterCommand; each system that
+// `steer` can solve registers a RegisterSteerSystem. Adding one never edits main.cpp.
+
+#include <functional>
+#include <map>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace kinosteer::cli
+{
+    /// Bad command-line usage: printed with the subcommand's usage text, exit code 2.
+    struct UsageError : std::runtime_error
+    {
+        using std::runtime_error::runtime_error;
+    };
+
+    /// Parsed "--key value" / "--flag" arguments of one subcommand.
+    class Args
+    {
+    public:
+        /// Parses @p argv; @p flags lists the options that take no value.
+        Args(const std::vector<std::string> &argv, const std::vector<std::string> &valued,
+             const std::vector<std::string> &flags);
+
+        bool has(const std::string &key) const;
+        /// The value of --key; throws UsageError when absent.
+        const std::string &require(const std::string &key) const;
+        std::string get(const std::string &key, const std::string &fallback) const;
+        /// --key as a finite double; throws UsageError naming the key and text otherwise.
+        double number(const std::string &key, double fallback) const;
+        double requireNumber(const std::string &key) const;
+        /// --key as comma-separated finite doubles ("1,2,0.5").
+        std::vector<double> numbers(const std::string &key) const;
+
+    private:
+        std::map<std::string, std::string> values_;
+    };
+
+    /// Parses a finite double from @p text; throws UsageError naming @p what.
+    double parseNumber(const std::string &text, const std::string &what);
+    /// Parses "a,b,c" into finite doubles; throws UsageError naming @p what.
+    std::vector<double> parseNumberList(const std::string &text, const std::string &what);
+
+    using CommandFn = std::function<int(const std::vector<std::string> &args, std::ostream &out)>;
+
+    struct Command
+    {
+        std::string summary;
+        std::string usage;
+        CommandFn run;
+    };
+
+    std::map<std::string, Command> &commands();
+
+    struct RegisterCommand
+    {
+        RegisterCommand(const std::string &name, const std::string &summary, const std::string &usage,
+                        CommandFn fn)
+        {
+            commands()[name] = Command{summary, usage, std::move(fn)};
+        }
+    };
+
+    /// A system for `kinosteer_analyze steer --system NAME`: gets all the steer arguments.
+    using SteerFn = std::function<int(const Args &args, std::ostream &out)>;
+
+    struct SteerSystem
+    {
+        std::string options;  ///< extra options this system accepts, for the usage text
+        std::vector<std::string> valued;
+        SteerFn run;
+    };
+
+    std::map<std::string, SteerSystem> &steerSystems();
+
+    struct RegisterSteerSystem
+    {
+        RegisterSteerSystem(const std::string &name, const std::string &options,
+                            std::vector<std::string> valued, SteerFn fn)
+        {
+            steerSystems()[name] = SteerSystem{options, std::move(valued), std::move(fn)};
+        }
+    };
+}  // namespace kinosteer::cli

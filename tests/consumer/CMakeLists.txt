@@ -1,0 +1,6 @@
+# A downstream project: what a user writes to use Kinosteer from its installed package.
+cmake_minimum_required(VERSION 3.16)
+project(kinosteer_consumer LANGUAGES CXX)
+find_package(kinosteer 0.1 CONFIG REQUIRED)
+add_executable(kinosteer_consumer main.cpp)
+target_link_libraries(kinosteer_consumer PRIVATE kinosteer::kinosteer)

@@ -1,0 +1,1 @@
+kinosteer_add_test(core_Angle_test SOURCES Angle_test.cpp)
