@@ -1,0 +1,46 @@
+#pragma once
+/// @file SteeringStatePropagator.h
+/// The one place that implements OMPL's `StatePropagator::steer()` signature.
+///
+/// OMPL 1.5.2: `bool steer(from, to, Control *result, double &duration)` returns one
+/// control and a duration, and `SteeredControlSampler` then propagates
+/// round(duration / step) steps of that control (no clamping). A duration that is not a
+/// multiple of the step would overshoot or stop short of the steering path. This adapter
+/// asks the system for the exact first piece of its steering path, rounds the step count
+/// up, and lets the system re-time the control so that the rounded duration traces the
+/// same geometric piece (for cars: a lower speed). Systems that cannot re-time exactly
+/// say so and keep OMPL's rounding. OMPL ≥ 2.0 returns the duration instead of taking it
+/// by reference: only this file changes then.
+
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/StatePropagator.h>
+
+namespace kinosteer
+{
+    class SteeringStatePropagator : public ompl::control::StatePropagator
+    {
+    public:
+        explicit SteeringStatePropagator(ompl::control::SpaceInformation *si) : StatePropagator(si) {}
+        explicit SteeringStatePropagator(const ompl::control::SpaceInformationPtr &si) : StatePropagator(si) {}
+
+        bool canSteer() const override { return true; }
+
+        /// OMPL 1.5.2's steering hook: the first piece of the exact steering path from
+        /// @p from toward @p to, as one control and a duration that is a whole number of
+        /// propagation steps (≥ 1). Returns false when no piece can be produced (e.g. the
+        /// states coincide or a pose is not finite).
+        bool steer(const ompl::base::State *from, const ompl::base::State *to, ompl::control::Control *result,
+                   double &duration) const override;
+
+    protected:
+        /// The first piece of the steering path: a control applied for @p duration seconds
+        /// (> 0). Return false when there is nothing to steer.
+        virtual bool steerPiece(const ompl::base::State *from, const ompl::base::State *to,
+                                ompl::control::Control *result, double &duration) const = 0;
+
+        /// Changes @p control so that applying it for @p newDuration ≥ @p duration traces
+        /// exactly the motion the original traced in @p duration. Return false when the
+        /// system cannot (the control is then left as it was and OMPL rounds the duration).
+        virtual bool retime(ompl::control::Control *control, double duration, double newDuration) const = 0;
+    };
+}  // namespace kinosteer
