@@ -33,9 +33,10 @@ namespace kinosteer
         return r - kPi;
     }
 
-    /// Wraps @p a to [0, 2π); results within kAngleSnap of 2π become 0, so an arc that
-    /// should be empty never becomes a full turn.
-    inline double wrapTwoPi(double a)
+    /// Wraps @p a to [0, 2π); results within @p snap of 2π become 0, so an arc that
+    /// should be empty never becomes a full turn. Callers that know how far an error in
+    /// the angle moves their path's end pass a tighter or looser @p snap.
+    inline double wrapTwoPi(double a, double snap = kAngleSnap)
     {
         double r;
         if (a >= 0.0 && a < kTwoPi)
@@ -50,7 +51,7 @@ namespace kinosteer
             if (r < 0.0)
                 r += kTwoPi;
         }
-        return (r >= kTwoPi - kAngleSnap) ? 0.0 : r;
+        return (r >= kTwoPi - snap) ? 0.0 : r;
     }
 
     /// Signed smallest rotation from heading @p from to heading @p to, in [−π, π).

@@ -1,0 +1,2 @@
+list(APPEND KINOSTEER_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/DubinsSteering.cpp)

@@ -1,0 +1,546 @@
+// Reeds–Shepp candidate formulas (Reeds & Shepp 1990, §8) in the start frame scaled by
+// 1/ρ: the goal is (x, y, φ), s = sin φ, c = cos φ. Two circle-centre vectors recur:
+//   A = (x − s, y − 1 + c)   start's left circle → goal's left circle
+//   B = (x + s, y − 1 − c)   start's left circle → goal's right circle
+// Each formula returns the normalized signed segment lengths of one word, or rejects.
+
+#include "kinosteer/reeds_shepp/ReedsSheppSteering.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "kinosteer/core/Angle.h"
+#include "kinosteer/core/FastMath.h"
+
+namespace kinosteer
+{
+    namespace
+    {
+        constexpr SegmentType L = SegmentType::Left;
+        constexpr SegmentType S = SegmentType::Straight;
+        constexpr SegmentType R = SegmentType::Right;
+        constexpr double Z = ReedsSheppSteering::kSignSlack;
+
+        /// Squared-norm slack (ρ² units) for circle-contact tests: |B|² − 4 is computed
+        /// without cancellation, so only its last-bit rounding is admitted. A larger slack
+        /// admits circles that nearly touch, whose zero-length tangent misses the goal by
+        /// ~slack but is shorter than any real path by up to ~√slack (near pairs).
+        constexpr double kContactSlack = 1e-15;
+
+        /// Below this normalized length a straight's direction is rounding noise (see the
+        /// Dubins solver); the LSL word is then taken as a single arc.
+        constexpr double kTinyStraight = 1e-11;
+
+        struct Candidate
+        {
+            std::array<SegmentType, 5> types{};
+            std::array<double, 5> len{};  // normalized, signed
+            std::uint8_t n{0};
+            ReedsSheppFamily family{};
+        };
+
+        /// Common part of the sinks: the normalized cost of a candidate.
+        struct CostModel
+        {
+            double reverseWeight = 1.0;
+            double cuspCost = 0.0;  // normalized by ρ
+            double minWeight = 1.0;
+            bool plain = true;
+
+            double cost(const double *len, std::uint8_t n) const
+            {
+                double fwd = 0.0, rev = 0.0;
+                for (std::uint8_t i = 0; i < n; ++i)
+                {
+                    if (len[i] >= 0.0)
+                        fwd += len[i];
+                    else
+                        rev -= len[i];
+                }
+                if (plain)
+                    return fwd + rev;
+                int cusps = 0, gear = 0;
+                for (std::uint8_t i = 0; i < n; ++i)
+                {
+                    if (std::fabs(len[i]) <= kEmptySegment)
+                        continue;
+                    const int g = len[i] > 0.0 ? 1 : -1;
+                    cusps += (gear != 0 && g != gear);
+                    gear = g;
+                }
+                return fwd + reverseWeight * rev + cuspCost * cusps;
+            }
+        };
+
+        struct BestSink
+        {
+            CostModel model;
+            double best = std::numeric_limits<double>::infinity();
+            Candidate cand;
+
+            /// Could a word whose normalized length is at least @p lowerBound still win?
+            bool worth(double lowerBound) const { return lowerBound * model.minWeight < best; }
+
+            void add(const SegmentType *types, const double *len, std::uint8_t n, ReedsSheppFamily family)
+            {
+                const double c = model.cost(len, n);
+                if (c < best)
+                {
+                    best = c;
+                    for (std::uint8_t i = 0; i < n; ++i)
+                    {
+                        cand.types[i] = types[i];
+                        cand.len[i] = len[i];
+                    }
+                    cand.n = n;
+                    cand.family = family;
+                }
+            }
+        };
+
+        struct AllSink
+        {
+            CostModel model;
+            std::array<Candidate, kReedsSheppMaxCandidates> items;
+            std::array<double, kReedsSheppMaxCandidates> costs{};
+            std::size_t count = 0;
+
+            bool worth(double) const { return true; }
+            void add(const SegmentType *types, const double *len, std::uint8_t n, ReedsSheppFamily family)
+            {
+                Candidate &c = items[count];
+                for (std::uint8_t i = 0; i < n; ++i)
+                {
+                    c.types[i] = types[i];
+                    c.len[i] = len[i];
+                }
+                c.n = n;
+                c.family = family;
+                costs[count] = model.cost(len, n);
+                ++count;
+            }
+        };
+
+        /// π for the working precision of the formulas.
+        template <class T>
+        struct RealPi;
+        template <>
+        struct RealPi<double>
+        {
+            static constexpr double pi = kPi, half = kHalfPi, two = kTwoPi;
+        };
+        template <>
+        struct RealPi<long double>
+        {
+            static constexpr long double pi = 3.141592653589793238462643383279502884L;
+            static constexpr long double half = pi / 2, two = 2 * pi;
+        };
+
+        inline double atan2T(double y, double x) { return fastAtan2(y, x); }
+        inline long double atan2T(long double y, long double x) { return std::atan2(y, x); }
+        inline double asinT(double v) { return fastAsin(v); }
+        inline long double asinT(long double v) { return std::asin(std::max(-1.0L, std::min(1.0L, v))); }
+        inline double wrapPiT(double a) { return wrapPi(a); }
+        inline long double wrapPiT(long double a)
+        {
+            using P = RealPi<long double>;
+            long double r = std::fmod(a + P::pi, P::two);
+            if (r < 0)
+                r += P::two;
+            return r - P::pi;
+        }
+
+        /// A goal in one of the four symmetric images: s = sin φ and m = 1 − cos φ
+        /// (= 2 sin²(φ/2), kept separately so y − 1 + cos φ = y − m has no cancellation).
+        template <class T>
+        struct Goal
+        {
+            T x, y, phi, s, m;
+        };
+
+        /// |B|² − 4 for B = (x + s, y − 1 − cos φ) = (x + s, w − 2), w = y + m:
+        /// (x + s)² + w(w − 4), free of the cancellation in |B|² − 4 near contact.
+        template <class T>
+        inline T bNormSqMinus4(const Goal<T> &g, T bx)
+        {
+            const T w = g.y + g.m;
+            return bx * bx + w * (w - 4.0);
+        }
+
+        inline SegmentType mirror(SegmentType t) { return t == L ? R : (t == R ? L : S); }
+
+        /// Emits a formula's result in the image it was computed for: time-flip negates the
+        /// lengths, reflection swaps left and right, backwards reverses the order.
+        template <class T, class Sink>
+        inline void emit(Sink &sink, const SegmentType *types, const T *len, std::uint8_t n,
+                         ReedsSheppFamily family, bool flip, bool reflect, bool backwards)
+        {
+            SegmentType ty[5];
+            double l[5];
+            for (std::uint8_t i = 0; i < n; ++i)
+            {
+                const std::uint8_t j = backwards ? static_cast<std::uint8_t>(n - 1 - i) : i;
+                ty[i] = reflect ? mirror(types[j]) : types[j];
+                l[i] = static_cast<double>(flip ? -len[j] : len[j]);
+            }
+            sink.add(ty, l, n, family);
+        }
+
+        // ---------------------------------------------------------------- formulas
+        // Each takes the image goal g and writes lengths in the order of its base word.
+
+        /// 8.1  L+ S+ L+
+        template <class T, class Sink>
+        inline bool lpSpLp(const Goal<T> &g, const Sink &sink, T *out)
+        {
+            const T ax = g.x - g.s, ay = g.y - g.m;
+            const T u = std::sqrt(ax * ax + ay * ay);
+            if (!sink.worth(u))
+                return false;
+            // Coincident circles: the straight has no direction; the word is one arc.
+            const T t = u < kTinyStraight ? 0.0 : atan2T(ay, ax);
+            if (t < -Z)
+                return false;
+            const T v = wrapPiT(g.phi - t);
+            if (v < -Z)
+                return false;
+            out[0] = t, out[1] = u, out[2] = v;
+            return true;
+        }
+
+        /// 8.2  L+ S+ R+
+        template <class T, class Sink>
+        inline bool lpSpRp(const Goal<T> &g, const Sink &sink, T *out)
+        {
+            const T bx = g.x + g.s, by = g.y + g.m - 2.0;
+            const T u2 = bNormSqMinus4(g, bx);
+            if (u2 < -kContactSlack)
+                return false;
+            const T u = std::sqrt(std::max(T(0), u2));
+            if (!sink.worth(u))
+                return false;
+            const T t = wrapPiT(atan2T(by, bx) + atan2T(T(2), u));
+            if (t < -Z)
+                return false;
+            const T v = wrapPiT(t - g.phi);
+            if (v < -Z)
+                return false;
+            out[0] = t, out[1] = u, out[2] = v;
+            return true;
+        }
+
+        /// 8.3  L+ R− L±  (C|C|C and C|CC)
+        template <class T, class Sink>
+        inline bool lpRmL(const Goal<T> &g, const Sink &sink, T *out)
+        {
+            const T ax = g.x - g.s, ay = g.y - g.m;
+            const T a2 = ax * ax + ay * ay;
+            if (a2 > 16.0 + kContactSlack)
+                return false;
+            const T a = std::sqrt(a2);
+            // |u| = 2 asin(a/4) ≥ a/2
+            if (!sink.worth(0.5 * a))
+                return false;
+            const T u = -2.0 * asinT(0.25 * a);
+            if (!sink.worth(-u))
+                return false;
+            const T t = wrapPiT(atan2T(ay, ax) + 0.5 * u + RealPi<T>::pi);
+            if (t < -Z || u > Z)
+                return false;
+            const T v = wrapPiT(g.phi - t + u);
+            out[0] = t, out[1] = u, out[2] = v;
+            return true;
+        }
+
+        /// Reeds & Shepp's τω helper for the CCCC words, with sin/cos of u, v and
+        /// δ = u − v supplied (they follow from ρ without trigonometric calls).
+        template <class T>
+        inline void tauOmega(T u, T v, T su, T cu, T sd, T cd, T cv,
+                             T xi, T eta, T phi, T &tau, T &omega)
+        {
+            const T a = su - sd;
+            const T b = cu - cd - 1.0;
+            const T t1 = atan2T(eta * a - xi * b, xi * a + eta * b);
+            const T t2 = 2.0 * (cd - cv - cu) + 3.0;
+            tau = (t2 < 0.0) ? wrapPiT(t1 + RealPi<T>::pi) : wrapPiT(t1);
+            omega = wrapPiT(tau - u + v - phi);
+        }
+
+        /// 8.7  L+ R+ L− R−  (CC|CC)
+        template <class T, class Sink>
+        inline bool lpRupLumRm(const Goal<T> &g, const Sink &sink, T *out)
+        {
+            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
+            const T rho = 0.25 * (2.0 + std::sqrt(xi * xi + eta * eta));
+            if (rho > 1.0)
+                return false;
+            const T cu = rho, su = std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
+            const T u = atan2T(su, cu);  // acos ρ ∈ [0, π/3]
+            if (!sink.worth(2.0 * u))
+                return false;
+            // v = −u, δ = u − v = 2u < π.
+            const T sd = 2.0 * su * cu, cd = 2.0 * cu * cu - 1.0;
+            T t, v;
+            tauOmega(u, -u, su, cu, sd, cd, cu, xi, eta, g.phi, t, v);
+            if (t < -Z || v > Z)
+                return false;
+            out[0] = t, out[1] = u, out[2] = -u, out[3] = v;
+            return true;
+        }
+
+        /// 8.8  L+ R− L− R+  (C|CC|C)
+        template <class T, class Sink>
+        inline bool lpRumLumRp(const Goal<T> &g, const Sink &sink, T *out)
+        {
+            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
+            const T rho = 1.0 - bNormSqMinus4(g, xi) / 16.0;  // (20 − |B|²)/16
+            if (rho < 0.0 || rho > 1.0)
+                return false;
+            const T cu = rho, su = -std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
+            const T u = atan2T(su, cu);  // −acos ρ ∈ [−π/2, 0]
+            if (u < -RealPi<T>::half || !sink.worth(-2.0 * u))
+                return false;
+            T t, v;
+            tauOmega(u, u, su, cu, T(0), T(1), cu, xi, eta, g.phi, t, v);
+            if (t < -Z || v < -Z)
+                return false;
+            out[0] = t, out[1] = u, out[2] = u, out[3] = v;
+            return true;
+        }
+
+        /// 8.9  L+ R−(π/2) S− L−  (C|C[π/2]SC)
+        template <class T, class Sink>
+        inline bool lpRmSmLm(const Goal<T> &g, const Sink &sink, T *out)
+        {
+            const T xi = g.x - g.s, eta = g.y - g.m;
+            const T rho2 = xi * xi + eta * eta;
+            if (rho2 < 4.0 - kContactSlack)
+                return false;
+            const T r = std::sqrt(std::max(T(0), rho2 - 4.0));
+            const T u = 2.0 - r;
+            if (u > Z || !sink.worth(RealPi<T>::half - u))
+                return false;
+            const T t = wrapPiT(atan2T(eta, xi) + atan2T(r, T(-2)));
+            if (t < -Z)
+                return false;
+            const T v = wrapPiT(g.phi - RealPi<T>::half - t);
+            if (v > Z)
+                return false;
+            out[0] = t, out[1] = -RealPi<T>::half, out[2] = u, out[3] = v;
+            return true;
+        }
+
+        /// 8.10  L+ R−(π/2) S− R−
+        template <class T, class Sink>
+        inline bool lpRmSmRm(const Goal<T> &g, const Sink &sink, T *out)
+        {
+            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
+            const T rho2 = xi * xi + eta * eta;
+            if (rho2 < 4.0 - kContactSlack)
+                return false;
+            const T u = 2.0 - std::sqrt(rho2);
+            if (u > Z || !sink.worth(RealPi<T>::half - u))
+                return false;
+            const T t = atan2T(xi, -eta);
+            if (t < -Z)
+                return false;
+            const T v = wrapPiT(t + RealPi<T>::half - g.phi);
+            if (v > Z)
+                return false;
+            out[0] = t, out[1] = -RealPi<T>::half, out[2] = u, out[3] = v;
+            return true;
+        }
+
+        /// 8.11  L+ R−(π/2) S− L−(π/2) R+  (C|C[π/2]SC[π/2]|C)
+        template <class T, class Sink>
+        inline bool lpRmSLmRp(const Goal<T> &g, const Sink &sink, T *out)
+        {
+            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
+            const T r2 = bNormSqMinus4(g, xi);  // ρ² − 4
+            if (r2 < -kContactSlack)
+                return false;
+            const T u = 4.0 - std::sqrt(std::max(T(0), r2));
+            if (u > Z || !sink.worth(RealPi<T>::pi - u))
+                return false;
+            const T t = wrapPiT(atan2T((4.0 - u) * xi - 2.0 * eta, -2.0 * xi + (u - 4.0) * eta));
+            if (t < -Z)
+                return false;
+            const T v = wrapPiT(t - g.phi);
+            if (v < -Z)
+                return false;
+            out[0] = t, out[1] = -RealPi<T>::half, out[2] = u, out[3] = -RealPi<T>::half, out[4] = v;
+            return true;
+        }
+
+        /// Applies formula @p F to the four images of @p g and emits what is valid.
+        template <class T, class Sink, bool (*F)(const Goal<T> &, const Sink &, T *)>
+        inline void fourWays(Sink &sink, const Goal<T> &g, const SegmentType *types, std::uint8_t n,
+                             ReedsSheppFamily family, bool backwards)
+        {
+            T out[5];
+            const Goal<T> images[4] = {
+                {g.x, g.y, g.phi, g.s, g.m},      // as is
+                {-g.x, g.y, -g.phi, -g.s, g.m},   // time-flip
+                {g.x, -g.y, -g.phi, -g.s, g.m},   // reflect
+                {-g.x, -g.y, g.phi, g.s, g.m}};   // both
+            for (int k = 0; k < 4; ++k)
+                if (F(images[k], sink, out))
+                    emit(sink, types, out, n, family, k == 1 || k == 3, k >= 2, backwards);
+        }
+
+        template <class T, class Sink>
+        void evaluateAll(const Goal<T> &g, Sink &sink)
+        {
+            static constexpr SegmentType tLSL[] = {L, S, L};
+            static constexpr SegmentType tLSR[] = {L, S, R};
+            static constexpr SegmentType tLRL[] = {L, R, L};
+            static constexpr SegmentType tLRLR[] = {L, R, L, R};
+            static constexpr SegmentType tLRSL[] = {L, R, S, L};
+            static constexpr SegmentType tLRSR[] = {L, R, S, R};
+            static constexpr SegmentType tLRSLR[] = {L, R, S, L, R};
+            using F = ReedsSheppFamily;
+            // Cheapest and most often optimal first, so the bounds prune the rest.
+            fourWays<T, Sink, lpSpLp<T, Sink>>(sink, g, tLSL, 3, F::CSC, false);
+            fourWays<T, Sink, lpSpRp<T, Sink>>(sink, g, tLSR, 3, F::CSC, false);
+            const T c = 1.0 - g.m;
+            const Goal<T> b{g.x * c + g.y * g.s, g.x * g.s - g.y * c, g.phi, g.s, g.m};
+            fourWays<T, Sink, lpRmL<T, Sink>>(sink, g, tLRL, 3, F::CCC, false);
+            fourWays<T, Sink, lpRmL<T, Sink>>(sink, b, tLRL, 3, F::CCC, true);
+            fourWays<T, Sink, lpRupLumRm<T, Sink>>(sink, g, tLRLR, 4, F::CCCC, false);
+            fourWays<T, Sink, lpRumLumRp<T, Sink>>(sink, g, tLRLR, 4, F::CCCC, false);
+            fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, g, tLRSL, 4, F::CCSC, false);
+            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, g, tLRSR, 4, F::CCSC, false);
+            fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, b, tLRSL, 4, F::CCSC, true);
+            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, b, tLRSR, 4, F::CCSC, true);
+            fourWays<T, Sink, lpRmSLmRp<T, Sink>>(sink, g, tLRSLR, 5, F::CCSCC, false);
+        }
+
+        /// Goals within this normalized size of the start (|x| + |y| + |φ|) are solved in
+        /// long double. Their optimal words have lengths ~√size, computed from differences
+        /// of nearly equal numbers: in double a 1e-9 problem loses ~1e-9 of absolute length
+        /// accuracy, in long double (64-bit mantissa) ~2000× less. Only such rare near
+        /// pairs pay for the slower arithmetic.
+        constexpr double kTinyProblem = 1e-3;
+
+        template <class Sink>
+        void evaluate(const Goal<double> &g, Sink &sink)
+        {
+            if (std::fabs(g.x) + std::fabs(g.y) + std::fabs(g.phi) < kTinyProblem)
+            {
+                const long double phi = g.phi;
+                const long double sh = std::sin(0.5L * phi);
+                const Goal<long double> gl{g.x, g.y, phi, std::sin(phi), 2.0L * sh * sh};
+                evaluateAll(gl, sink);
+            }
+            else
+                evaluateAll(g, sink);
+        }
+
+        ReedsSheppPath toPath(const Candidate &c, double normalizedCost, double rho)
+        {
+            ReedsSheppPath p;
+            p.path.radius = rho;
+            p.path.count = c.n;
+            for (std::uint8_t i = 0; i < c.n; ++i)
+                p.path.segments[i] = CarSegment{c.types[i], c.len[i] * rho};
+            p.cost = normalizedCost * rho;
+            p.family = c.family;
+            return p;
+        }
+
+        CostModel model(const ReedsSheppCost &w, double rho)
+        {
+            CostModel m;
+            m.reverseWeight = w.reverseWeight;
+            m.cuspCost = w.cuspCost / rho;
+            m.minWeight = std::min(1.0, w.reverseWeight);
+            m.plain = w.isDefault();
+            return m;
+        }
+
+        struct Local
+        {
+            Goal<double> goal;
+            bool coincident;
+        };
+
+        Local normalize(const Pose2 &from, const Pose2 &to, double rho)
+        {
+            requireFinite(from, "Reeds-Shepp start");
+            requireFinite(to, "Reeds-Shepp goal");
+            const Pose2 l = toLocalFrame(from, to);
+            const double phi = wrapPi(l.theta);
+            const double sh = std::sin(0.5 * phi);
+            Local out{Goal<double>{l.x / rho, l.y / rho, phi, std::sin(phi), 2.0 * sh * sh}, false};
+            out.coincident = std::fabs(out.goal.x) <= ReedsSheppSteering::kCoincident &&
+                             std::fabs(out.goal.y) <= ReedsSheppSteering::kCoincident &&
+                             std::fabs(phi) <= ReedsSheppSteering::kCoincident;
+            return out;
+        }
+    }  // namespace
+
+    ReedsSheppSteering::ReedsSheppSteering(double turningRadius, ReedsSheppCost cost)
+      : rho_(turningRadius), weights_(cost)
+    {
+        if (!(turningRadius > 0.0) || !std::isfinite(turningRadius))
+            throw std::invalid_argument("Reeds-Shepp turning radius must be finite and > 0, got " +
+                                        std::to_string(turningRadius));
+        if (!(cost.reverseWeight >= 0.0) || !std::isfinite(cost.reverseWeight))
+            throw std::invalid_argument("Reeds-Shepp reverse weight must be finite and >= 0, got " +
+                                        std::to_string(cost.reverseWeight));
+        if (!(cost.cuspCost >= 0.0) || !std::isfinite(cost.cuspCost))
+            throw std::invalid_argument("Reeds-Shepp cusp cost must be finite and >= 0, got " +
+                                        std::to_string(cost.cuspCost));
+    }
+
+    ReedsSheppPath ReedsSheppSteering::solve(const Pose2 &from, const Pose2 &to) const
+    {
+        const Local l = normalize(from, to, rho_);
+        if (l.coincident)
+        {
+            ReedsSheppPath p;
+            p.path.radius = rho_;
+            return p;
+        }
+        BestSink sink;
+        sink.model = model(weights_, rho_);
+        evaluate(l.goal, sink);
+        return toPath(sink.cand, sink.best, rho_);
+    }
+
+    std::size_t ReedsSheppSteering::candidates(const Pose2 &from, const Pose2 &to,
+                                               std::array<ReedsSheppPath, kReedsSheppMaxCandidates> &out) const
+    {
+        const Local l = normalize(from, to, rho_);
+        if (l.coincident)
+        {
+            out[0] = ReedsSheppPath{};
+            out[0].path.radius = rho_;
+            return 1;
+        }
+        AllSink sink;
+        sink.model = model(weights_, rho_);
+        evaluate(l.goal, sink);
+        for (std::size_t i = 0; i < sink.count; ++i)
+            out[i] = toPath(sink.items[i], sink.costs[i], rho_);
+        std::stable_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(sink.count),
+                         [](const ReedsSheppPath &a, const ReedsSheppPath &b) { return a.cost < b.cost; });
+        return sink.count;
+    }
+
+    double ReedsSheppSteering::pathCost(const CarPath &p) const
+    {
+        if (weights_.isDefault())
+            return p.length();
+        return p.forwardLength() + weights_.reverseWeight * p.reverseLength() + weights_.cuspCost * p.cusps();
+    }
+
+    double ReedsSheppSteering::costBound(double diagonal) const
+    {
+        return std::max(1.0, weights_.reverseWeight) * (diagonal + (2.0 + 4.0 * kPi) * rho_) +
+               4.0 * weights_.cuspCost;
+    }
+}  // namespace kinosteer

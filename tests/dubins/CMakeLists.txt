@@ -1,0 +1,1 @@
+kinosteer_add_test(dubins_DubinsSteering_test SOURCES DubinsSteering_test.cpp)

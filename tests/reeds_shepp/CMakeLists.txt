@@ -1,0 +1,1 @@
+kinosteer_add_test(reeds_shepp_ReedsSheppSteering_test SOURCES ReedsSheppSteering_test.cpp)

@@ -1,0 +1,176 @@
+#pragma once
+/// @file CarCases.h
+/// Seeded random and structured pose pairs for the car steering tests, and conversions of
+/// OMPL 1.5.2's Dubins / Reeds–Shepp paths into CarPath so their ends can be checked.
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "kinosteer/core/Angle.h"
+#include "kinosteer/core/CarPath.h"
+#include "kinosteer/core/Pose2.h"
+
+namespace kinosteer::test
+{
+    struct PosePair
+    {
+        Pose2 from, to;
+        std::string kind;
+    };
+
+    /// Distance between two poses as the tests measure end errors: ‖Δp‖ + ρ·|Δθ| (Δθ wrapped).
+    inline double poseError(const Pose2 &a, const Pose2 &b, double rho)
+    {
+        return std::hypot(a.x - b.x, a.y - b.y) + rho * std::fabs(angleDiff(a.theta, b.theta));
+    }
+
+    /// The scale the 1e-9 tolerances are relative to: ρ + the distance between the poses.
+    inline double scale(const PosePair &p, double rho)
+    {
+        return rho + std::hypot(p.to.x - p.from.x, p.to.y - p.from.y);
+    }
+
+    inline Pose2 randomPose(std::mt19937_64 &rng, double halfWidth)
+    {
+        std::uniform_real_distribution<double> u(-halfWidth, halfWidth);
+        std::uniform_real_distribution<double> a(-kPi, kPi);
+        return Pose2{u(rng), u(rng), a(rng)};
+    }
+
+    /// Uniform pairs in a square of half width @p halfWidth.
+    inline std::vector<PosePair> randomPairs(std::mt19937_64 &rng, std::size_t n, double halfWidth)
+    {
+        std::vector<PosePair> out;
+        out.reserve(n);
+        for (std::size_t i = 0; i < n; ++i)
+            out.push_back({randomPose(rng, halfWidth), randomPose(rng, halfWidth), "random"});
+        return out;
+    }
+
+    /// Moves @p local (expressed in @p start's frame) into the world frame.
+    inline Pose2 fromLocal(const Pose2 &start, const Pose2 &local)
+    {
+        const double c = std::cos(start.theta), s = std::sin(start.theta);
+        return Pose2{start.x + c * local.x - s * local.y, start.y + s * local.x + c * local.y,
+                     wrapPi(start.theta + local.theta)};
+    }
+
+    /// The hard cases: near pairs, collinear poses, goals on the start's turning circles,
+    /// pure rotations, short straight moves, far pairs — each from random start poses.
+    inline std::vector<PosePair> structuredPairs(std::mt19937_64 &rng, std::size_t perKind, double rho)
+    {
+        std::vector<PosePair> out;
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        std::uniform_real_distribution<double> ang(-kPi, kPi);
+        auto start = [&] { return randomPose(rng, 10.0 * rho); };
+        auto logUniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
+        auto sign = [&] { return unit(rng) < 0.5 ? -1.0 : 1.0; };
+        for (std::size_t i = 0; i < perKind; ++i)
+        {
+            const Pose2 s = start();
+            // near pairs: separation 1e-9…1 (·ρ), nearly equal headings
+            {
+                const double d = logUniform(1e-9, 1.0) * rho;
+                const double dir = ang(rng);
+                const double dth = sign() * logUniform(1e-12, 1e-1);
+                out.push_back({s, fromLocal(s, Pose2{d * std::cos(dir), d * std::sin(dir), dth}), "near"});
+            }
+            // collinear: ahead or behind on the heading line, same or opposite heading
+            {
+                const double d = sign() * logUniform(1e-6, 20.0) * rho;
+                const double th = unit(rng) < 0.5 ? 0.0 : kPi;
+                out.push_back({s, fromLocal(s, Pose2{d, 0.0, th}), "collinear"});
+            }
+            // on the start's left or right turning circle, tangent heading or random heading
+            {
+                const double side = sign();
+                const double a = ang(rng);
+                const Pose2 local{rho * std::sin(a), side * rho * (1.0 - std::cos(a)),
+                                  unit(rng) < 0.5 ? side * a : ang(rng)};
+                out.push_back({s, fromLocal(s, local), "turning-circle"});
+            }
+            // pure rotation
+            out.push_back({s, Pose2{s.x, s.y, wrapPi(s.theta + ang(rng))}, "rotation"});
+            // short straight-ahead moves (OMPL 1.5.2 Reeds–Shepp returns ≈ 2.414·L on these)
+            for (double l : {0.003, 0.01, 0.05})
+                out.push_back({s, fromLocal(s, Pose2{l * rho, 0.0, 0.0}), "short-straight"});
+            // far pairs, 10⁴·ρ
+            {
+                const double dir = ang(rng);
+                out.push_back({s, fromLocal(s, Pose2{1e4 * rho * std::cos(dir), 1e4 * rho * std::sin(dir), ang(rng)}),
+                               "far"});
+            }
+        }
+        return out;
+    }
+
+    /// OMPL's Dubins path between two poses, as a CarPath (for its length and its end).
+    inline CarPath omplDubinsPath(const ompl::base::DubinsStateSpace &space, const Pose2 &a, const Pose2 &b,
+                                  double rho)
+    {
+        ompl::base::State *s1 = space.allocState();
+        ompl::base::State *s2 = space.allocState();
+        auto set = [](ompl::base::State *s, const Pose2 &p) {
+            auto *se2 = s->as<ompl::base::SE2StateSpace::StateType>();
+            se2->setXY(p.x, p.y);
+            se2->setYaw(p.theta);
+        };
+        set(s1, a);
+        set(s2, b);
+        const auto dp = space.dubins(s1, s2);
+        space.freeState(s1);
+        space.freeState(s2);
+        CarPath p;
+        p.radius = rho;
+        p.count = 3;
+        for (int i = 0; i < 3; ++i)
+        {
+            SegmentType t = SegmentType::Straight;
+            if (dp.type_[i] == ompl::base::DubinsStateSpace::DUBINS_LEFT)
+                t = SegmentType::Left;
+            else if (dp.type_[i] == ompl::base::DubinsStateSpace::DUBINS_RIGHT)
+                t = SegmentType::Right;
+            p.segments[i] = CarSegment{t, dp.length_[i] * rho};
+        }
+        return p;
+    }
+
+    /// OMPL's Reeds–Shepp path between two poses, as a CarPath.
+    inline CarPath omplReedsSheppPath(const ompl::base::ReedsSheppStateSpace &space, const Pose2 &a,
+                                      const Pose2 &b, double rho)
+    {
+        ompl::base::State *s1 = space.allocState();
+        ompl::base::State *s2 = space.allocState();
+        auto set = [](ompl::base::State *s, const Pose2 &p) {
+            auto *se2 = s->as<ompl::base::SE2StateSpace::StateType>();
+            se2->setXY(p.x, p.y);
+            se2->setYaw(p.theta);
+        };
+        set(s1, a);
+        set(s2, b);
+        const auto rp = space.reedsShepp(s1, s2);
+        space.freeState(s1);
+        space.freeState(s2);
+        CarPath p;
+        p.radius = rho;
+        for (int i = 0; i < 5; ++i)
+        {
+            using RS = ompl::base::ReedsSheppStateSpace;
+            if (rp.type_[i] == RS::RS_NOP)
+                break;
+            SegmentType t = SegmentType::Straight;
+            if (rp.type_[i] == RS::RS_LEFT)
+                t = SegmentType::Left;
+            else if (rp.type_[i] == RS::RS_RIGHT)
+                t = SegmentType::Right;
+            p.segments[p.count++] = CarSegment{t, rp.length_[i] * rho};
+        }
+        return p;
+    }
+}  // namespace kinosteer::test
