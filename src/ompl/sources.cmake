@@ -1,2 +1,3 @@
 list(APPEND KINOSTEER_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/CarPropagator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/SteeringStatePropagator.cpp)

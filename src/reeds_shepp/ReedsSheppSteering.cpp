@@ -75,6 +75,9 @@ namespace kinosteer
             }
         };
 
+        /// Relative cost difference below which two candidates are the same length.
+        constexpr double kTie = 1e-14;
+
         struct BestSink
         {
             CostModel model;
@@ -84,12 +87,25 @@ namespace kinosteer
             /// Could a word whose normalized length is at least @p lowerBound still win?
             bool worth(double lowerBound) const { return lowerBound * model.minWeight < best; }
 
+            /// Ties (cost within kTie relative) go to the word with the longer last segment.
+            /// Reeds–Shepp has distinct optimal paths of equal length (C|C|C words and their
+            /// duals). A rule that looks at the end of the path is unchanged when the path's
+            /// start is cut off, so the rest of an optimal path, seen from a point on it, is
+            /// chosen again and interpolate() continued from an interpolated state follows
+            /// the same path (OMPL's "continued interpolation" check).
             void add(const SegmentType *types, const double *len, std::uint8_t n, ReedsSheppFamily family)
             {
                 const double c = model.cost(len, n);
-                if (c < best)
+                bool better = cand.n == 0;
+                if (!better)
                 {
-                    best = c;
+                    const double tie = kTie * (1.0 + best);
+                    better = c < best - tie ||
+                             (c <= best + tie && std::fabs(len[n - 1]) > std::fabs(cand.len[cand.n - 1]));
+                }
+                if (better)
+                {
+                    best = std::min(best, c);
                     for (std::uint8_t i = 0; i < n; ++i)
                     {
                         cand.types[i] = types[i];

@@ -1,0 +1,1 @@
+kinosteer_add_test(ompl_CarStateSpaces_test SOURCES CarStateSpaces_test.cpp TIMEOUT 900)
