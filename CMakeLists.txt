@@ -13,6 +13,7 @@ option(KINOSTEER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${KINOST
 option(KINOSTEER_BUILD_TOOLS "Build the command-line tools" ON)
 option(KINOSTEER_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(KINOSTEER_LONG_TESTS "Register the opt-in long property runs (10^7 cases)" OFF)
+option(BUILD_SHARED_LIBS "Build libkinosteer as a shared library (plugins load next to it)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -29,8 +30,10 @@ if(KINOSTEER_SANITIZE)
 endif()
 
 # ---------------------------------------------------------------- library
-# Each area lists its own sources in src/<area>/sources.cmake (KINOSTEER_SOURCES).
+# Each area lists its own sources in src/<area>/sources.cmake (KINOSTEER_SOURCES) and the
+# libraries only its sources use (KINOSTEER_PRIVATE_DEPENDENCIES, e.g. FCL for collision).
 set(KINOSTEER_SOURCES "")
+set(KINOSTEER_PRIVATE_DEPENDENCIES "")
 file(GLOB _kinosteer_area_lists CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*/sources.cmake")
 list(SORT _kinosteer_area_lists)
 foreach(_list IN LISTS _kinosteer_area_lists)
@@ -48,6 +51,7 @@ target_include_directories(kinosteer PUBLIC
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(kinosteer PUBLIC kinosteer::ompl Eigen3::Eigen Boost::headers)
+target_link_libraries(kinosteer PRIVATE ${KINOSTEER_PRIVATE_DEPENDENCIES})
 target_compile_options(kinosteer PRIVATE -Wall -Wextra -Wpedantic)
 
 configure_file(cmake/Version.h.in "${PROJECT_BINARY_DIR}/include/kinosteer/Version.h" @ONLY)
@@ -75,6 +79,7 @@ install(FILES "${PROJECT_BINARY_DIR}/include/kinosteer/Version.h"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinosteer)
 set(KINOSTEER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kinosteer)
 install(EXPORT kinosteerTargets NAMESPACE kinosteer:: DESTINATION ${KINOSTEER_CMAKE_DIR})
+set(KINOSTEER_BUILT_SHARED ${BUILD_SHARED_LIBS})
 configure_package_config_file(cmake/kinosteerConfig.cmake.in
   "${PROJECT_BINARY_DIR}/kinosteerConfig.cmake" INSTALL_DESTINATION ${KINOSTEER_CMAKE_DIR})
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/kinosteerConfigVersion.cmake"

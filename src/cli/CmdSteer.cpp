@@ -38,7 +38,9 @@ namespace kinosteer::cli
             }
             std::vector<std::string> valued = {"system", "from", "to"};
             valued.insert(valued.end(), it->second.valued.begin(), it->second.valued.end());
-            Args args(argv, valued, {"json"});
+            std::vector<std::string> flags = {"json"};
+            flags.insert(flags.end(), it->second.flags.begin(), it->second.flags.end());
+            Args args(argv, valued, flags);
             return it->second.run(args, out);
         }
 

@@ -73,6 +73,7 @@ namespace kinosteer::cli
         std::string options;  ///< extra options this system accepts, for the usage text
         std::vector<std::string> valued;
         SteerFn run;
+        std::vector<std::string> flags;  ///< extra options without a value (--json is always accepted)
     };
 
     std::map<std::string, SteerSystem> &steerSystems();
@@ -80,9 +81,9 @@ namespace kinosteer::cli
     struct RegisterSteerSystem
     {
         RegisterSteerSystem(const std::string &name, const std::string &options,
-                            std::vector<std::string> valued, SteerFn fn)
+                            std::vector<std::string> valued, SteerFn fn, std::vector<std::string> flags = {})
         {
-            steerSystems()[name] = SteerSystem{options, std::move(valued), std::move(fn)};
+            steerSystems()[name] = SteerSystem{options, std::move(valued), std::move(fn), std::move(flags)};
         }
     };
 }  // namespace kinosteer::cli

@@ -88,71 +88,103 @@ namespace kinosteer
             void add(DubinsWord w, double t, double u, double v) { items[n++] = Item{w, t, u, v}; }
         };
 
-        /// CSC and CCC words on one side: @p left true evaluates LSL, LSR, LRL for the goal
-        /// (x, y, φ); false evaluates RSR, RSL, RLR on the mirrored goal (x, −y, −φ).
-        /// CSC and CCC words on one side: @p left true evaluates LSL, LSR, LRL for the goal
-        /// (x, y, φ); false evaluates RSR, RSL, RLR on the mirrored goal (x, −y, −φ).
-        /// @p omc = 1 − cos φ = 2 sin²(φ/2), computed without cancellation.
-        template <class Sink>
-        inline void evaluateSide(double x, double y, double phi, double sphi, double omc, bool left, Sink &sink)
+        /// One CSC word's geometry before any arctangent: the straight length u, its cheap
+        /// lower bound on the word length, and what is needed to finish it.
+        struct CscWord
         {
-            // A: from the start's left circle centre to the goal's left circle centre.
-            const double ax = x - sphi;
-            const double ay = y - omc;
-            const double a2 = ax * ax + ay * ay;
-            const double a = std::sqrt(a2);
-            double thetaA = 0.0;
-            bool haveThetaA = false;
-            if (sink.worth(a))
-            {
-                thetaA = fastAtan2(ay, ax);
-                haveThetaA = true;
-                const double t = a < kTinyStraight ? 0.0 : wrapTwoPi(thetaA, kArcSnap / std::max(1.0, a));
-                const double v = wrapTwoPi(phi - t, kArcSnap);
-                sink.add(left ? DubinsWord::LSL : DubinsWord::RSR, t, a, v);
-            }
-            // B: from the start's left circle centre to the goal's right circle centre,
-            // B = (x + sin φ, −(2 − w)) with w = y + 1 − cos φ; the inner tangent length is
-            // u² = |B|² − 4 = B_x² + w(w − 4), free of the cancellation in |B|² − 4.
-            const double bx = x + sphi;
-            const double w = y + omc;
-            const double by = w - 2.0;
-            const double u2 = bx * bx + w * (w - 4.0);
-            if (u2 >= -kTangentSlack)
-            {
-                const double u = std::sqrt(std::max(0.0, u2));
-                if (sink.worth(u))
-                {
-                    const double t = wrapTwoPi(fastAtan2(by, bx) + fastAtan2(2.0, u), kArcSnap / std::max(1.0, u));
-                    const double v = wrapTwoPi(t - phi, kArcSnap);
-                    sink.add(left ? DubinsWord::LSR : DubinsWord::RSL, t, u, v);
-                }
-            }
-            // CCC: the middle circle touches both, its arc p = π + 2δ ≥ π.
-            if (a2 <= 16.0 + kTangentSlack && sink.worth(kPi))
-            {
-                const double h = std::sqrt(std::max(0.0, 4.0 - 0.25 * a2));
-                const double delta = fastAtan2(h, 0.5 * a);
-                const double p = kPi + 2.0 * delta;
-                if (sink.worth(p))
-                {
-                    if (!haveThetaA)
-                        thetaA = fastAtan2(ay, ax);
-                    const double t = wrapTwoPi(thetaA + delta + kHalfPi, 0.25 * kArcSnap);
-                    const double v = wrapTwoPi(phi - t + p, kArcSnap);
-                    sink.add(left ? DubinsWord::LRL : DubinsWord::RLR, t, p, v);
-                }
-            }
+            DubinsWord word;
+            double lowerBound;
+            double u;
+            double cx, cy;  // the vector whose angle is the first arc t (before wrapping)
+            double phi;     // the goal heading in this word's (possibly mirrored) frame
+            bool inner;     // LSR/RSL: v = t − φ; else v = φ − t
+        };
+
+        /// Lower bounds on t + v, from t ± v ≡ φ (mod 2π) with t, v ≥ 0, minus a margin that
+        /// keeps them below any snapped (kArcSnap) solution. Used only to skip words.
+        constexpr double kBoundMargin = 1e-9;
+
+        inline double outerTurnBound(double phi)
+        {
+            const double w = wrapTwoPi(phi);
+            return w > kTwoPi - kBoundMargin ? 0.0 : std::max(0.0, w - kBoundMargin);
         }
 
+        /// Evaluates the words, cheapest lower bound first, skipping those that cannot win.
+        /// sphi = sin φ, omc = 1 − cos φ = 2 sin²(φ/2) (computed without cancellation).
         template <class Sink>
-        inline void evaluateAll(double x, double y, double phi, Sink &sink)
+        inline void evaluateAll(double x, double y, double phi, double sphi, double omc, Sink &sink)
         {
-            const double sphi = std::sin(phi);
-            const double sh = std::sin(0.5 * phi);
-            const double omc = 2.0 * sh * sh;
-            evaluateSide(x, y, phi, sphi, omc, true, sink);
-            evaluateSide(x, -y, -phi, -sphi, omc, false, sink);
+            const double absPhi = std::max(0.0, std::fabs(wrapPi(phi)) - kBoundMargin);
+            CscWord w[4];
+            std::size_t n = 0;
+            // Left/right circle centre vectors: A (LSL), A' (RSR, mirrored goal (x, −y, −φ)).
+            const double ax = x - sphi, ay = y - omc;
+            const double rax = x + sphi, ray = -y - omc;
+            const double a = std::sqrt(ax * ax + ay * ay);
+            const double ra = std::sqrt(rax * rax + ray * ray);
+            w[n++] = CscWord{DubinsWord::LSL, a + outerTurnBound(phi), a, ax, ay, phi, false};
+            w[n++] = CscWord{DubinsWord::RSR, ra + outerTurnBound(-phi), ra, rax, ray, -phi, false};
+            // Inner tangents: B = (x + sin φ, w − 2), w = y + 1 − cos φ, u² = B_x² + w(w − 4)
+            // (free of the cancellation in |B|² − 4). The first arc is ∠B + atan2(2, u) =
+            // ∠(B·(u + 2i)), one arctangent.
+            {
+                const double bx = x + sphi, wl = y + omc, by = wl - 2.0;
+                const double u2 = bx * bx + wl * (wl - 4.0);
+                if (u2 >= -kTangentSlack)
+                {
+                    const double u = std::sqrt(std::max(0.0, u2));
+                    w[n++] = CscWord{DubinsWord::LSR, u + absPhi, u, bx * u - 2.0 * by, by * u + 2.0 * bx, phi, true};
+                }
+                const double rbx = x - sphi, rwl = -y + omc, rby = rwl - 2.0;
+                const double ru2 = rbx * rbx + rwl * (rwl - 4.0);
+                if (ru2 >= -kTangentSlack)
+                {
+                    const double u = std::sqrt(std::max(0.0, ru2));
+                    w[n++] =
+                        CscWord{DubinsWord::RSL, u + absPhi, u, rbx * u - 2.0 * rby, rby * u + 2.0 * rbx, -phi, true};
+                }
+            }
+            // The word with the cheapest bound first: it usually wins, and the others'
+            // bounds then skip them.
+            std::size_t first = 0;
+            for (std::size_t i = 1; i < n; ++i)
+                if (w[i].lowerBound < w[first].lowerBound)
+                    first = i;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const CscWord &c = w[i == 0 ? first : (i == first ? 0 : i)];
+                if (!sink.worth(c.lowerBound))
+                    continue;  // later words have larger bounds, but the sink may collect all
+                double t;
+                if (!c.inner && c.u < kTinyStraight)
+                    t = 0.0;  // coincident circles: the word is one arc
+                else
+                    t = wrapTwoPi(fastAtan2(c.cy, c.cx), kArcSnap / std::max(1.0, c.u));
+                const double v = wrapTwoPi(c.inner ? t - c.phi : c.phi - t, kArcSnap);
+                sink.add(c.word, t, c.u, v);
+            }
+            // CCC: a middle circle touching both end circles; its arc p = π + 2δ ≥ π,
+            // δ = atan2(√(4 − |A|²/4), |A|/2); t = ∠A + δ + π/2 = ∠(A·(|A|/2 + i h)) + π/2.
+            if (!sink.worth(kPi))
+                return;
+            const double side[2][3] = {{ax, ay, a}, {rax, ray, ra}};
+            for (int k = 0; k < 2; ++k)
+            {
+                const double cx = side[k][0], cy = side[k][1], d = side[k][2];
+                if (d > 4.0 + kTangentSlack)
+                    continue;
+                const double h = std::sqrt(std::max(0.0, 4.0 - 0.25 * d * d));
+                const double delta = fastAtan2(h, 0.5 * d);
+                const double p = kPi + 2.0 * delta;
+                if (!sink.worth(p))
+                    continue;
+                const double re = cx * 0.5 * d - cy * h, im = cy * 0.5 * d + cx * h;
+                const double t = wrapTwoPi(fastAtan2(re, -im), 0.25 * kArcSnap);
+                const double ph = k == 0 ? phi : -phi;
+                const double v = wrapTwoPi(ph - t + p, kArcSnap);
+                sink.add(k == 0 ? DubinsWord::LRL : DubinsWord::RLR, t, p, v);
+            }
         }
 
         CarPath makePath(DubinsWord w, double t, double u, double v, double rho)
@@ -178,16 +210,21 @@ namespace kinosteer
 
         struct Local
         {
-            double x, y, phi;
+            double x, y, phi, sphi, omc;
             bool coincident;
         };
 
         Local normalize(const Pose2 &from, const Pose2 &to, double rho)
         {
-            requireFinite(from, "Dubins start");
-            requireFinite(to, "Dubins goal");
+            if (!isFinite(from) || !isFinite(to))
+            {
+                requireFinite(from, "Dubins start");
+                requireFinite(to, "Dubins goal");
+            }
             const Pose2 l = toLocalFrame(from, to);
-            Local out{l.x / rho, l.y / rho, wrapPi(l.theta), false};
+            const double phi = wrapPi(l.theta);
+            Local out{l.x / rho, l.y / rho, phi, 0.0, 0.0, false};
+            sinOmc(phi, out.sphi, out.omc);
             out.coincident = std::fabs(out.x) <= DubinsSteering::kCoincident &&
                              std::fabs(out.y) <= DubinsSteering::kCoincident &&
                              std::fabs(out.phi) <= DubinsSteering::kCoincident;
@@ -210,10 +247,20 @@ namespace kinosteer
         if (l.coincident)
             return out;
         BestSink sink;
-        evaluateAll(l.x, l.y, l.phi, sink);
+        evaluateAll(l.x, l.y, l.phi, l.sphi, l.omc, sink);
         out.word = sink.word;
         out.path = makePath(sink.word, sink.t, sink.u, sink.v, rho_);
         return out;
+    }
+
+    double DubinsSteering::distance(const Pose2 &from, const Pose2 &to) const
+    {
+        const Local l = normalize(from, to, rho_);
+        if (l.coincident)
+            return 0.0;
+        BestSink sink;
+        evaluateAll(l.x, l.y, l.phi, l.sphi, l.omc, sink);
+        return sink.best * rho_;
     }
 
     std::size_t DubinsSteering::candidates(const Pose2 &from, const Pose2 &to, std::array<DubinsPath, 6> &out) const
@@ -226,7 +273,7 @@ namespace kinosteer
             return 1;
         }
         AllSink sink;
-        evaluateAll(l.x, l.y, l.phi, sink);
+        evaluateAll(l.x, l.y, l.phi, l.sphi, l.omc, sink);
         for (std::size_t i = 0; i < sink.n; ++i)
         {
             const auto &it = sink.items[i];

@@ -485,12 +485,16 @@ namespace kinosteer
 
         Local normalize(const Pose2 &from, const Pose2 &to, double rho)
         {
-            requireFinite(from, "Reeds-Shepp start");
-            requireFinite(to, "Reeds-Shepp goal");
+            if (!isFinite(from) || !isFinite(to))
+            {
+                requireFinite(from, "Reeds-Shepp start");
+                requireFinite(to, "Reeds-Shepp goal");
+            }
             const Pose2 l = toLocalFrame(from, to);
             const double phi = wrapPi(l.theta);
-            const double sh = std::sin(0.5 * phi);
-            Local out{Goal<double>{l.x / rho, l.y / rho, phi, std::sin(phi), 2.0 * sh * sh}, false};
+            double sphi, omc;
+            sinOmc(phi, sphi, omc);
+            Local out{Goal<double>{l.x / rho, l.y / rho, phi, sphi, omc}, false};
             out.coincident = std::fabs(out.goal.x) <= ReedsSheppSteering::kCoincident &&
                              std::fabs(out.goal.y) <= ReedsSheppSteering::kCoincident &&
                              std::fabs(phi) <= ReedsSheppSteering::kCoincident;

@@ -1,1 +1,2 @@
 kinosteer_add_test(core_Angle_test SOURCES Angle_test.cpp)
+kinosteer_add_test(core_FastMath_test SOURCES FastMath_test.cpp)

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <stdexcept>
+
+#include "kinosteer/core/FastMath.h"
 #include <string>
 
 namespace kinosteer
@@ -37,7 +39,9 @@ namespace kinosteer
             const double h2 = h * h;
             return 1.0 - h2 / 6.0 * (1.0 - h2 / 20.0);
         }
-        return std::sin(h) / h;
+        double s, c;
+        fastSinCos(h, s, c);
+        return s / h;
     }
 
     /// Pose after driving a signed arc length @p s with constant curvature @p kappa
@@ -49,8 +53,9 @@ namespace kinosteer
         const double dtheta = kappa * s;
         const double half = 0.5 * dtheta;
         const double chord = s * sinc(half);
-        const double dir = p.theta + half;
-        return Pose2{p.x + chord * std::cos(dir), p.y + chord * std::sin(dir), p.theta + dtheta};
+        double sd, cd;
+        fastSinCos(p.theta + half, sd, cd);
+        return Pose2{p.x + chord * cd, p.y + chord * sd, p.theta + dtheta};
     }
 
     /// Expresses @p goal in the frame of @p start (translation then rotation by −θ_start).
@@ -58,8 +63,8 @@ namespace kinosteer
     {
         const double dx = goal.x - start.x;
         const double dy = goal.y - start.y;
-        const double c = std::cos(start.theta);
-        const double s = std::sin(start.theta);
+        double s, c;
+        fastSinCos(start.theta, s, c);
         return Pose2{c * dx + s * dy, -s * dx + c * dy, goal.theta - start.theta};
     }
 }  // namespace kinosteer

@@ -64,8 +64,9 @@ namespace kinosteer
         /// @throws std::invalid_argument if a pose is not finite.
         DubinsPath solve(const Pose2 &from, const Pose2 &to) const;
 
-        /// Length of the shortest path, metres.
-        double distance(const Pose2 &from, const Pose2 &to) const { return solve(from, to).length(); }
+        /// Length of the shortest path, metres (solve(from, to).length(), without building the path).
+        /// @throws std::invalid_argument if a pose is not finite.
+        double distance(const Pose2 &from, const Pose2 &to) const;
 
         /// All words that connect the poses, shortest first. Returns how many were written
         /// into @p out (at most 6).
@@ -79,6 +80,7 @@ namespace kinosteer
 
         // --- the Steering concept of SE2SteeringStateSpace
         double cost(const DubinsPath &p) const { return p.length(); }
+        double cost(const Pose2 &from, const Pose2 &to) const { return distance(from, to); }
         double length(const DubinsPath &p) const { return p.length(); }
         Pose2 sample(const Pose2 &from, const DubinsPath &p, double fraction) const
         {

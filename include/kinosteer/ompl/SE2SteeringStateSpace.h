@@ -10,6 +10,8 @@
 ///   using Path = ...;                                   // trivially copyable
 ///   Path solve(const Pose2 &from, const Pose2 &to) const;   // throws std::invalid_argument on non-finite input
 ///   double cost(const Path &) const;                     // what distance() returns
+///   // optional: double cost(const Pose2 &from, const Pose2 &to) const — the same value
+///   // without building the path (distance() prefers it)
 ///   double length(const Path &) const;                   // workspace arc length, metres
 ///   Pose2 sample(const Pose2 &from, const Path &, double fraction) const;  // fraction ∈ [0, 1]
 ///   double costBound(double diagonal) const;             // ≥ cost of any path inside a box with this diagonal
@@ -21,6 +23,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "kinosteer/core/Angle.h"
@@ -52,6 +55,22 @@ namespace kinosteer
         STATE_SPACE_KINOSTEER_DOUBLE_INTEGRATOR
     };
 
+    namespace detail
+    {
+        /// Whether Steering has a direct `double cost(const Pose2 &, const Pose2 &)` that
+        /// skips building the path (distance() then uses it).
+        template <class S, class = void>
+        struct HasDirectCost : std::false_type
+        {
+        };
+        template <class S>
+        struct HasDirectCost<S, std::void_t<decltype(std::declval<const S &>().cost(std::declval<const Pose2 &>(),
+                                                                                        std::declval<const Pose2 &>()))>>
+          : std::true_type
+        {
+        };
+    }  // namespace detail
+
     /// SE(2) state space whose geometry is the steering function of @p Steering.
     template <class Steering>
     class SE2SteeringStateSpace : public ompl::base::SE2StateSpace
@@ -72,7 +91,10 @@ namespace kinosteer
 
         double distance(const ompl::base::State *s1, const ompl::base::State *s2) const override
         {
-            return steering_.cost(path(s1, s2));
+            if constexpr (detail::HasDirectCost<Steering>::value)
+                return steering_.cost(poseOf(s1), poseOf(s2));
+            else
+                return steering_.cost(path(s1, s2));
         }
 
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
