@@ -78,6 +78,10 @@ namespace kinosteer
         /// Relative cost difference below which two candidates are the same length.
         constexpr double kTie = 1e-14;
 
+        /// Relative margin taken off the lower bounds used to skip words, so rounding in a
+        /// bound never skips the optimum.
+        constexpr double kBoundMargin = 1e-9;
+
         struct BestSink
         {
             CostModel model;
@@ -85,7 +89,25 @@ namespace kinosteer
             Candidate cand;
 
             /// Could a word whose normalized length is at least @p lowerBound still win?
-            bool worth(double lowerBound) const { return lowerBound * model.minWeight < best; }
+            /// Lower bounds that hold for every word: the Euclidean distance and the total
+            /// turning |wrapPi(φ)| (Σ|arcs| ≥ |Σ signed arcs|), normalized.
+            double floor = 0.0;
+            double turning = 0.0;
+
+            double turn() const { return turning; }
+            /// Could a word whose normalized length is at least @p lowerBound still win?
+            bool worth(double lowerBound) const { return std::max(lowerBound, floor) * model.minWeight < best; }
+            /// Cheap pre-check before a candidate is copied: can it win or tie?
+            template <class T>
+            bool promising(const T *len, std::uint8_t n) const
+            {
+                if (!model.plain)
+                    return true;
+                T l = 0;
+                for (std::uint8_t i = 0; i < n; ++i)
+                    l += len[i] < 0 ? -len[i] : len[i];
+                return static_cast<double>(l) <= best * (1.0 + kTie) + kTie;
+            }
 
             /// Ties (cost within kTie relative) go to the word with the longer last segment.
             /// Reeds–Shepp has distinct optimal paths of equal length (C|C|C words and their
@@ -125,6 +147,12 @@ namespace kinosteer
             std::size_t count = 0;
 
             bool worth(double) const { return true; }
+            double turn() const { return 0.0; }
+            template <class T>
+            bool promising(const T *, std::uint8_t) const
+            {
+                return true;
+            }
             void add(const SegmentType *types, const double *len, std::uint8_t n, ReedsSheppFamily family)
             {
                 Candidate &c = items[count];
@@ -194,6 +222,8 @@ namespace kinosteer
         inline void emit(Sink &sink, const SegmentType *types, const T *len, std::uint8_t n,
                          ReedsSheppFamily family, bool flip, bool reflect, bool backwards)
         {
+            if (!sink.promising(len, n))
+                return;
             SegmentType ty[5];
             double l[5];
             for (std::uint8_t i = 0; i < n; ++i)
@@ -214,7 +244,9 @@ namespace kinosteer
         {
             const T ax = g.x - g.s, ay = g.y - g.m;
             const T u = std::sqrt(ax * ax + ay * ay);
-            if (!sink.worth(u))
+            // t, v ∈ [0, π] and t + v ≡ φ: the arcs sum to wrapTwoPi(φ) (or 0/2π at φ ≡ 0).
+            const T w = wrapPiT(g.phi) < 0 ? wrapPiT(g.phi) + RealPi<T>::two : wrapPiT(g.phi);
+            if (!sink.worth(u + (w > RealPi<T>::two - kBoundMargin ? T(0) : w - kBoundMargin)))
                 return false;
             // Coincident circles: the straight has no direction; the word is one arc.
             const T t = u < kTinyStraight ? 0.0 : atan2T(ay, ax);
@@ -236,9 +268,11 @@ namespace kinosteer
             if (u2 < -kContactSlack)
                 return false;
             const T u = std::sqrt(std::max(T(0), u2));
-            if (!sink.worth(u))
+            // t − v ≡ φ: t + v ≥ |wrapPi φ|.
+            if (!sink.worth(u + std::fabs(wrapPiT(g.phi)) - kBoundMargin))
                 return false;
-            const T t = wrapPiT(atan2T(by, bx) + atan2T(T(2), u));
+            // ∠B + atan2(2, u) = ∠(B·(u + 2i)): one arctangent.
+            const T t = atan2T(by * u + 2 * bx, bx * u - 2 * by);
             if (t < -Z)
                 return false;
             const T v = wrapPiT(t - g.phi);
@@ -337,9 +371,11 @@ namespace kinosteer
                 return false;
             const T r = std::sqrt(std::max(T(0), rho2 - 4.0));
             const T u = 2.0 - r;
-            if (u > Z || !sink.worth(RealPi<T>::half - u))
+            // Heading: t + π/2 ± v ≡ φ, so |t| + |v| ≥ |wrapPi(φ − π/2)|.
+            if (u > Z || !sink.worth(RealPi<T>::half - u + std::fabs(wrapPiT(g.phi - RealPi<T>::half)) - kBoundMargin))
                 return false;
-            const T t = wrapPiT(atan2T(eta, xi) + atan2T(r, T(-2)));
+            // ∠(ξ, η) + atan2(r, −2) = ∠((ξ + iη)(−2 + ir)): one arctangent.
+            const T t = atan2T(xi * r - 2 * eta, -2 * xi - r * eta);
             if (t < -Z)
                 return false;
             const T v = wrapPiT(g.phi - RealPi<T>::half - t);
@@ -358,7 +394,8 @@ namespace kinosteer
             if (rho2 < 4.0 - kContactSlack)
                 return false;
             const T u = 2.0 - std::sqrt(rho2);
-            if (u > Z || !sink.worth(RealPi<T>::half - u))
+            // Heading: t + π/2 ± v ≡ φ, so |t| + |v| ≥ |wrapPi(φ − π/2)|.
+            if (u > Z || !sink.worth(RealPi<T>::half - u + std::fabs(wrapPiT(g.phi - RealPi<T>::half)) - kBoundMargin))
                 return false;
             const T t = atan2T(xi, -eta);
             if (t < -Z)
@@ -379,7 +416,8 @@ namespace kinosteer
             if (r2 < -kContactSlack)
                 return false;
             const T u = 4.0 - std::sqrt(std::max(T(0), r2));
-            if (u > Z || !sink.worth(RealPi<T>::pi - u))
+            // Heading: t − v ≡ φ, so |t| + |v| ≥ |wrapPi φ|.
+            if (u > Z || !sink.worth(RealPi<T>::pi - u + std::fabs(wrapPiT(g.phi)) - kBoundMargin))
                 return false;
             const T t = wrapPiT(atan2T((4.0 - u) * xi - 2.0 * eta, -2.0 * xi + (u - 4.0) * eta));
             if (t < -Z)
@@ -527,6 +565,8 @@ namespace kinosteer
         }
         BestSink sink;
         sink.model = model(weights_, rho_);
+        sink.turning = std::max(0.0, std::fabs(l.goal.phi) - kBoundMargin);
+        sink.floor = std::max(sink.turning, std::hypot(l.goal.x, l.goal.y) * (1.0 - kBoundMargin));
         evaluate(l.goal, sink);
         return toPath(sink.cand, sink.best, rho_);
     }
