@@ -10,6 +10,7 @@
 #include <random>
 
 #include "CarCases.h"
+#include "OmplIsolation.h"
 #include "TestSeed.h"
 #include "kinosteer/dubins/DubinsSteering.h"
 
@@ -28,13 +29,12 @@ namespace
 
     struct Stats
     {
-        std::size_t cases = 0, omplMisses = 0, shorterThanOmpl = 0;
+        std::size_t cases = 0, omplMisses = 0, shorterThanOmpl = 0, omplAborts = 0;
         double worstEnd = 0.0;
         std::map<std::string, std::size_t> omplMissKinds;
     };
 
-    void checkPair(const DubinsSteering &dub, const ompl::base::DubinsStateSpace &ompl, const PosePair &p,
-                   Stats &st)
+    void checkPair(const DubinsSteering &dub, const test::ReferencePath &ref, const PosePair &p, Stats &st)
     {
         const double rho = dub.turningRadius();
         const double tol = kRel * test::scale(p, rho);
@@ -47,8 +47,13 @@ namespace
         ASSERT_LE(end, tol) << p.kind << " " << toString(p.from) << " -> " << toString(p.to) << " word "
                             << toString(path.word);
 
-        const CarPath op = test::omplDubinsPath(ompl, p.from, p.to, rho);
-        const double omplEnd = test::poseError(endPose(p.from, op), p.to, rho);
+        if (ref.aborted)
+        {
+            ++st.omplAborts;
+            std::cout << "[ OMPL     ] aborts on " << toString(p.from) << " -> " << toString(p.to) << "\n";
+        }
+        const CarPath &op = ref.path;
+        const double omplEnd = ref.aborted ? 1e300 : test::poseError(endPose(p.from, op), p.to, rho);
         if (omplEnd > kReach * test::scale(p, rho))
         {
             ++st.omplMisses;
@@ -83,8 +88,8 @@ namespace
     void report(const char *what, const Stats &st)
     {
         std::cout << "[ " << what << " ] " << st.cases << " cases, worst relative end error " << st.worstEnd
-                  << ", shorter than OMPL in " << st.shorterThanOmpl << ", OMPL's path misses the goal in "
-                  << st.omplMisses << ":";
+                  << ", shorter than OMPL in " << st.shorterThanOmpl << ", OMPL aborts in " << st.omplAborts
+                  << ", OMPL's path misses the goal in " << st.omplMisses << ":";
         for (const auto &[k, n] : st.omplMissKinds)
             std::cout << " " << k << "=" << n;
         std::cout << "\n";
@@ -100,14 +105,17 @@ TEST(DubinsSteering, RandomPairsAgainstOmpl)
         DubinsSteering dub(rho);
         ompl::base::DubinsStateSpace ompl(rho);
         Stats st;
-        for (const auto &p : test::randomPairs(rng, test::scaled(40000), 10.0 * rho))
+        const auto pairs = test::randomPairs(rng, test::scaled(40000), 10.0 * rho);
+        const auto refs = test::isolatedReference(
+            pairs.size(), [&](std::size_t i) { return test::omplDubinsPath(ompl, pairs[i].from, pairs[i].to, rho); });
+        for (std::size_t i = 0; i < pairs.size(); ++i)
         {
-            checkPair(dub, ompl, p, st);
+            checkPair(dub, refs[i], pairs[i], st);
             if (HasFatalFailure())
                 return;
         }
         report(("random rho=" + std::to_string(rho)).c_str(), st);
-        EXPECT_EQ(st.omplMisses, 0u) << "random pairs: OMPL reaches the goal there";
+        EXPECT_EQ(st.omplMisses, st.omplAborts) << "random pairs: OMPL reaches the goal where it does not abort";
     }
 }
 
@@ -119,9 +127,12 @@ TEST(DubinsSteering, StructuredHardCases)
         DubinsSteering dub(rho);
         ompl::base::DubinsStateSpace ompl(rho);
         Stats st;
-        for (const auto &p : test::structuredPairs(rng, test::scaled(1500), rho))
+        const auto pairs = test::structuredPairs(rng, test::scaled(1500), rho);
+        const auto refs = test::isolatedReference(
+            pairs.size(), [&](std::size_t i) { return test::omplDubinsPath(ompl, pairs[i].from, pairs[i].to, rho); });
+        for (std::size_t i = 0; i < pairs.size(); ++i)
         {
-            checkPair(dub, ompl, p, st);
+            checkPair(dub, refs[i], pairs[i], st);
             if (HasFatalFailure())
                 return;
         }
