@@ -1,1 +1,5 @@
 kinosteer_add_test(ompl_CarStateSpaces_test SOURCES CarStateSpaces_test.cpp TIMEOUT 900)
+# Replaces operator new: not meaningful under AddressSanitizer, which owns the allocator.
+if(NOT KINOSTEER_SANITIZE)
+  kinosteer_add_test(ompl_NoAllocation_test SOURCES NoAllocation_test.cpp)
+endif()

@@ -1,0 +1,66 @@
+// distance(), interpolate() and the raw solvers must not allocate: this program replaces
+// the global operator new with a counting one and checks the count stays put.
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/ScopedState.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+#include <random>
+
+#include "CarCases.h"
+#include "TestSeed.h"
+#include "kinosteer/dubins/DubinsStateSpace.h"
+#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+
+namespace
+{
+    std::atomic<long> g_allocations{0};
+}
+
+void *operator new(std::size_t n)
+{
+    ++g_allocations;
+    if (void *p = std::malloc(n ? n : 1))
+        return p;
+    throw std::bad_alloc();
+}
+void operator delete(void *p) noexcept { std::free(p); }
+void operator delete(void *p, std::size_t) noexcept { std::free(p); }
+
+using namespace kinosteer;
+namespace ob = ompl::base;
+
+template <class Space>
+void checkNoAllocation()
+{
+    auto space = std::make_shared<Space>(1.3);
+    ob::RealVectorBounds b(2);
+    b.setLow(-10);
+    b.setHigh(10);
+    space->setBounds(b);
+    ob::ScopedState<ob::SE2StateSpace> s1(space), s2(space), out(space);
+    std::mt19937_64 rng(test::seed(77));
+    const auto pairs = test::structuredPairs(rng, 200, 1.3);
+    const auto random = test::randomPairs(rng, 2000, 10.0);
+    const long before = g_allocations.load();
+    double sink = 0.0;
+    for (const auto *set : {&pairs, &random})
+        for (const auto &p : *set)
+        {
+            setPose(s1.get(), p.from);
+            setPose(s2.get(), p.to);
+            sink += space->distance(s1.get(), s2.get());
+            space->interpolate(s1.get(), s2.get(), 0.3, out.get());
+            sink += space->validSegmentCount(s1.get(), s2.get());
+            const auto path = space->steering().solve(p.from, p.to);
+            sink += space->steering().sample(p.from, path, 0.7).x;
+        }
+    EXPECT_EQ(g_allocations.load() - before, 0) << "heap allocations on the distance / interpolate paths";
+    EXPECT_TRUE(std::isfinite(sink));
+}
+
+TEST(NoAllocation, Dubins) { checkNoAllocation<DubinsStateSpace>(); }
+TEST(NoAllocation, ReedsShepp) { checkNoAllocation<ReedsSheppStateSpace>(); }
