@@ -56,6 +56,16 @@ target_compile_options(kinosteer PRIVATE -Wall -Wextra -Wpedantic)
 
 configure_file(cmake/Version.h.in "${PROJECT_BINARY_DIR}/include/kinosteer/Version.h" @ONLY)
 
+# System plugins: built into one directory of the build tree, installed under lib/kinosteer/plugins.
+include(KinosteerPlugin)
+set(KINOSTEER_BUILD_PLUGIN_DIR "${PROJECT_BINARY_DIR}/plugins")
+set(KINOSTEER_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/kinosteer/plugins")
+set(KINOSTEER_INSTALL_PLUGIN_DIR_ABS "${CMAKE_INSTALL_PREFIX}/${KINOSTEER_INSTALL_PLUGIN_DIR}")
+configure_file(cmake/PluginDirs.h.in "${PROJECT_BINARY_DIR}/private/kinosteer/PluginDirs.h" @ONLY)
+target_include_directories(kinosteer PRIVATE "${PROJECT_BINARY_DIR}/private")
+target_link_libraries(kinosteer PRIVATE ${CMAKE_DL_LIBS})
+add_subdirectory(plugins)
+
 # ---------------------------------------------------------------- tools
 if(KINOSTEER_BUILD_TOOLS)
   file(GLOB _kinosteer_cli_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/cli/*.cpp")
@@ -85,7 +95,7 @@ configure_package_config_file(cmake/kinosteerConfig.cmake.in
 write_basic_package_version_file("${PROJECT_BINARY_DIR}/kinosteerConfigVersion.cmake"
   COMPATIBILITY SameMinorVersion)
 install(FILES "${PROJECT_BINARY_DIR}/kinosteerConfig.cmake" "${PROJECT_BINARY_DIR}/kinosteerConfigVersion.cmake"
-              cmake/KinosteerDependencies.cmake
+              cmake/KinosteerDependencies.cmake cmake/KinosteerPlugin.cmake
         DESTINATION ${KINOSTEER_CMAKE_DIR})
 
 # ---------------------------------------------------------------- tests, benchmarks

@@ -1,0 +1,99 @@
+#pragma once
+/// @file SystemPlugin.h
+/// The interface of a Kinosteer system plugin: a shared module, found by name, that builds
+/// one system's OMPL objects from config keys. The benchmark harness loads plugins at run
+/// time (Boost.DLL), so adding a system never means editing the harness.
+///
+/// A plugin is one translation unit:
+/// @code
+///   #include <kinosteer/plugin/SystemPlugin.h>
+///   class MySystem : public kinosteer::plugin::System { ... };
+///   KINOSTEER_SYSTEM_PLUGIN(MySystem)
+/// @endcode
+/// built as a MODULE library named `kinosteer_system_<name>` (see the `kinosteer_add_plugin()`
+/// CMake function installed with the package).
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/StateSpace.h>
+#include <ompl/base/spaces/RealVectorBounds.h>
+#include <ompl/control/ControlSpace.h>
+#include <ompl/control/StatePropagator.h>
+
+#include <boost/config.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "kinosteer/core/Pose2.h"
+
+namespace kinosteer::plugin
+{
+    /// Bumped whenever this header changes incompatibly; the loader refuses other versions.
+    inline constexpr int kPluginAbi = 1;
+
+    /// Typed read access to the config keys of the [problem] section for a plugin. Every
+    /// key read counts as used; errors name the config file, line and key.
+    class Keys
+    {
+    public:
+        virtual ~Keys() = default;
+        virtual bool has(const std::string &key) const = 0;
+        /// @throws std::runtime_error "FILE:LINE: key 'k': 'text' is not a number".
+        virtual double number(const std::string &key, double fallback) const = 0;
+        virtual std::string string(const std::string &key, const std::string &fallback) const = 0;
+        /// Throws std::runtime_error naming the key's location and @p message.
+        [[noreturn]] virtual void fail(const std::string &key, const std::string &message) const = 0;
+    };
+
+    /// A key a system reads, with its meaning (for `--list-keys` and suggestions).
+    struct KeyDoc
+    {
+        std::string key;
+        std::string help;
+    };
+
+    /// What a system contributes to a benchmark problem.
+    struct SystemSetup
+    {
+        /// Analytical connections: the state space whose distance() and interpolate() are
+        /// the steering function (geometric planners), and a motion validator along it.
+        ompl::base::StateSpacePtr steeringSpace;
+        std::function<ompl::base::MotionValidatorPtr(const ompl::base::SpaceInformationPtr &)> steeringValidator;
+        /// Sampled connections: the state space of the control planners, its controls, and
+        /// a propagator; @p steer asks for one whose canSteer() is true.
+        ompl::base::StateSpacePtr controlStateSpace;
+        ompl::control::ControlSpacePtr controlSpace;
+        std::function<ompl::control::StatePropagatorPtr(ompl::control::SpaceInformation *, bool steer)> propagator;
+        double propagationStep{0.1};
+        unsigned int minControlSteps{1};
+        unsigned int maxControlSteps{50};
+        /// The workspace pose of a state (SE(2) systems), for path length, drawing and collision.
+        std::function<Pose2(const ompl::base::State *)> pose;
+        /// Writes a pose into a state of either space (start and goal come as poses).
+        std::function<void(ompl::base::State *, const Pose2 &)> setPose;
+        /// Whether the steering distance is symmetric (bidirectional planners need it).
+        bool symmetric{true};
+    };
+
+    /// One system.
+    class System
+    {
+    public:
+        virtual ~System() = default;
+        /// The name configs use: `system = NAME`.
+        virtual std::string name() const = 0;
+        virtual std::string description() const = 0;
+        /// The [problem] keys this system reads.
+        virtual std::vector<KeyDoc> keys() const = 0;
+        /// Builds the system for a problem inside @p bounds (x, y of the workspace).
+        /// @throws std::runtime_error (through Keys::fail) on a bad key value.
+        virtual SystemSetup create(const Keys &keys, const ompl::base::RealVectorBounds &bounds) const = 0;
+    };
+}  // namespace kinosteer::plugin
+
+/// Exports @p SystemClass from a plugin module.
+#define KINOSTEER_SYSTEM_PLUGIN(SystemClass)                                                                   \
+    extern "C" BOOST_SYMBOL_EXPORT int kinosteer_plugin_abi() { return ::kinosteer::plugin::kPluginAbi; }    \
+    extern "C" BOOST_SYMBOL_EXPORT ::kinosteer::plugin::System *kinosteer_plugin_create() { return new SystemClass(); }

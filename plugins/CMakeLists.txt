@@ -1,0 +1,8 @@
+# One folder a system; each builds a kinosteer_system_<name> module into ${KINOSTEER_BUILD_PLUGIN_DIR}.
+file(GLOB _kinosteer_plugin_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
+list(SORT _kinosteer_plugin_dirs)
+foreach(_dir IN LISTS _kinosteer_plugin_dirs)
+  if(IS_DIRECTORY "${_dir}" AND EXISTS "${_dir}/CMakeLists.txt")
+    add_subdirectory("${_dir}")
+  endif()
+endforeach()

@@ -1,0 +1,78 @@
+#pragma once
+// Shared by the Dubins and Reeds–Shepp plugins: the car keys and the OMPL objects built from them.
+
+#include <ompl/control/SpaceInformation.h>
+
+#include <cmath>
+#include <memory>
+
+#include "kinosteer/ompl/CarPropagator.h"
+#include "kinosteer/ompl/SteeringMotionValidator.h"
+#include "kinosteer/plugin/SystemPlugin.h"
+
+namespace kinosteer::plugins
+{
+    inline std::vector<plugin::KeyDoc> carKeys()
+    {
+        return {{"turningradius", "turning radius ρ in metres (OMPL.app's key; default 1)"},
+                {"speed", "forward speed of the car in m/s (default 1)"},
+                {"propagation_step", "control propagation step in seconds (default 0.1)"},
+                {"min_control_steps", "minimum control duration in steps (default 1)"},
+                {"max_control_steps", "maximum control duration in steps (default 50)"}};
+    }
+
+    inline double positiveKey(const plugin::Keys &keys, const std::string &key, double fallback)
+    {
+        const double v = keys.number(key, fallback);
+        if (!(v > 0.0))
+            keys.fail(key, "must be > 0, got " + std::to_string(v));
+        return v;
+    }
+
+    /// Fills the parts of a car setup that do not depend on Dubins vs Reeds–Shepp.
+    template <class Space, class Propagator>
+    plugin::SystemSetup carSetup(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds,
+                                 std::shared_ptr<Space> space, bool reverse,
+                                 std::function<std::shared_ptr<Propagator>(ompl::control::SpaceInformation *)> prop)
+    {
+        const double rho = space->turningRadius();
+        const double speed = positiveKey(keys, "speed", 1.0);
+        space->setBounds(bounds);
+        plugin::SystemSetup s;
+        s.steeringSpace = space;
+        s.steeringValidator = [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::MotionValidatorPtr {
+            return std::make_shared<SteeringMotionValidator<Space>>(si);
+        };
+        s.controlStateSpace = space;
+        s.controlSpace = std::make_shared<CarControlSpace>(space, speed, 1.0 / rho, reverse);
+        s.propagator = [prop](ompl::control::SpaceInformation *si, bool steer) -> ompl::control::StatePropagatorPtr {
+            auto p = prop(si);
+            if (steer)
+                return p;
+            // Sampled mode: the same closed-form propagation, without steering.
+            struct NoSteer : ompl::control::StatePropagator
+            {
+                NoSteer(ompl::control::SpaceInformation *si, std::shared_ptr<Propagator> inner)
+                  : StatePropagator(si), inner_(std::move(inner))
+                {
+                }
+                void propagate(const ompl::base::State *s, const ompl::control::Control *c, double d,
+                               ompl::base::State *r) const override
+                {
+                    inner_->propagate(s, c, d, r);
+                }
+                std::shared_ptr<Propagator> inner_;
+            };
+            return std::make_shared<NoSteer>(si, p);
+        };
+        s.propagationStep = positiveKey(keys, "propagation_step", 0.1);
+        s.minControlSteps = static_cast<unsigned int>(positiveKey(keys, "min_control_steps", 1));
+        s.maxControlSteps = static_cast<unsigned int>(positiveKey(keys, "max_control_steps", 50));
+        if (s.maxControlSteps < s.minControlSteps)
+            keys.fail("max_control_steps", "must be >= min_control_steps");
+        s.pose = [](const ompl::base::State *st) { return poseOf(st); };
+        s.setPose = [](ompl::base::State *st, const Pose2 &p) { kinosteer::setPose(st, p); };
+        s.symmetric = space->hasSymmetricDistance();
+        return s;
+    }
+}  // namespace kinosteer::plugins

@@ -1,0 +1,2 @@
+kinosteer_add_plugin(reeds_shepp SOURCES ReedsSheppPlugin.cpp OUTPUT_DIRECTORY ${KINOSTEER_BUILD_PLUGIN_DIR})
+install(TARGETS kinosteer_system_reeds_shepp LIBRARY DESTINATION ${KINOSTEER_INSTALL_PLUGIN_DIR})

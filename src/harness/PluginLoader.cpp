@@ -1,0 +1,109 @@
+#define BOOST_DLL_USE_STD_FS 1
+#include "kinosteer/harness/PluginLoader.h"
+
+#include <boost/dll/shared_library.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+#include "kinosteer/PluginDirs.h"
+
+namespace kinosteer::harness
+{
+    namespace
+    {
+        void splitInto(const std::string &list, std::vector<std::string> &out)
+        {
+            std::stringstream in(list);
+            std::string item;
+            while (std::getline(in, item, ':'))
+                if (!item.empty())
+                    out.push_back(item);
+        }
+
+        const char *kPrefix = "kinosteer_system_";
+        const char *kSuffix = ".so";
+    }  // namespace
+
+    PluginLoader::PluginLoader(const std::string &explicitPath)
+    {
+        splitInto(explicitPath, dirs_);
+        if (const char *env = std::getenv("KINOSTEER_PLUGIN_PATH"))
+            splitInto(env, dirs_);
+        dirs_.push_back(KINOSTEER_BUILD_PLUGIN_DIR);
+        dirs_.push_back(KINOSTEER_INSTALL_PLUGIN_DIR);
+    }
+
+    std::shared_ptr<LoadedSystem> PluginLoader::load(const std::string &name) const
+    {
+        const bool valid = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+            return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+        });
+        if (!valid)
+            throw PluginError("invalid system name '" + name + "' (letters, digits and _ only)");
+        const std::string file = kPrefix + name + kSuffix;
+        std::string tried;
+        for (const auto &dir : dirs_)
+        {
+            const std::filesystem::path p = std::filesystem::path(dir) / file;
+            tried += "\n  " + p.string();
+            std::error_code ec;
+            if (!std::filesystem::exists(p, ec))
+                continue;
+            auto lib = std::make_shared<boost::dll::shared_library>();
+            boost::dll::fs::error_code lec;
+            lib->load(p, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local, lec);
+            if (lec)
+                throw PluginError("cannot load plugin " + p.string() + ": " + lec.message());
+            if (!lib->has("kinosteer_plugin_abi") || !lib->has("kinosteer_plugin_create"))
+                throw PluginError(p.string() + " is not a Kinosteer system plugin (no KINOSTEER_SYSTEM_PLUGIN export)");
+            const int abi = lib->get<int()>("kinosteer_plugin_abi")();
+            if (abi != plugin::kPluginAbi)
+                throw PluginError(p.string() + " was built for plugin ABI " + std::to_string(abi) + ", this harness has " +
+                                  std::to_string(plugin::kPluginAbi) + ": rebuild the plugin");
+            auto loaded = std::make_shared<LoadedSystem>();
+            plugin::System *sys = lib->get<plugin::System *()>("kinosteer_plugin_create")();
+            // The system is destroyed before the module is unloaded: the deleter holds the library.
+            loaded->system_ = std::shared_ptr<plugin::System>(sys, [lib](plugin::System *s) { delete s; });
+            loaded->module_ = lib;
+            loaded->path_ = p.string();
+            if (loaded->system_->name() != name)
+                throw PluginError(p.string() + " provides system '" + loaded->system_->name() + "', not '" + name + "'");
+            return loaded;
+        }
+        std::string msg = "no plugin for system '" + name + "'; looked for" + tried;
+        const auto names = available();
+        if (!names.empty())
+        {
+            msg += "\navailable systems:";
+            for (const auto &n : names)
+                msg += " " + n;
+        }
+        throw PluginError(msg);
+    }
+
+    std::vector<std::string> PluginLoader::available() const
+    {
+        std::vector<std::string> out;
+        for (const auto &dir : dirs_)
+        {
+            std::error_code ec;
+            for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+            {
+                const std::string f = it->path().filename().string();
+                const std::string prefix = kPrefix, suffix = kSuffix;
+                if (f.size() > prefix.size() + suffix.size() && f.rfind(prefix, 0) == 0 &&
+                    f.compare(f.size() - suffix.size(), suffix.size(), suffix) == 0)
+                {
+                    const std::string n = f.substr(prefix.size(), f.size() - prefix.size() - suffix.size());
+                    if (std::find(out.begin(), out.end(), n) == out.end())
+                        out.push_back(n);
+                }
+            }
+        }
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+}  // namespace kinosteer::harness

@@ -1,0 +1,4 @@
+list(APPEND KINOSTEER_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/BenchmarkLog.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/IniConfig.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/PluginLoader.cpp)

@@ -1,0 +1,4 @@
+kinosteer_add_test(harness_IniConfig_test SOURCES IniConfig_test.cpp)
+kinosteer_add_test(harness_BenchmarkLog_test SOURCES BenchmarkLog_test.cpp)
+kinosteer_add_test(harness_PluginLoader_test SOURCES PluginLoader_test.cpp)
+add_dependencies(harness_PluginLoader_test kinosteer_system_dubins kinosteer_system_reeds_shepp)

@@ -1,0 +1,98 @@
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include "kinosteer/harness/IniConfig.h"
+
+using namespace kinosteer::harness;
+
+namespace
+{
+    std::string omplappDir()
+    {
+        const char *p = std::getenv("KINOSTEER_RESOURCE_PATH");
+        return p ? p : "../shared/data/omplapp";
+    }
+
+    template <class F>
+    std::string errorOf(F f)
+    {
+        try
+        {
+            f();
+        }
+        catch (const ConfigError &e)
+        {
+            return e.what();
+        }
+        return "";
+    }
+}  // namespace
+
+TEST(IniConfig, ReadsOmplAppConfigs)
+{
+    for (const char *name : {"Maze_planar.cfg", "BugTrap_planar.cfg", "Maze_kcar.cfg", "RandomPolygons_planar.cfg",
+                             "BugTrap_dcar.cfg"})
+    {
+        const IniConfig cfg = IniConfig::load(omplappDir() + "/" + name);
+        EXPECT_TRUE(cfg.hasSection("problem")) << name;
+        EXPECT_TRUE(cfg.hasSection("benchmark")) << name;
+        EXPECT_TRUE(cfg.hasSection("planner")) << name;
+        EXPECT_FALSE(cfg.requireString("problem", "world").empty());
+        EXPECT_GT(cfg.requireNumber("benchmark", "time_limit"), 0.0);
+        EXPECT_GT(cfg.integer("benchmark", "run_count", 0), 0);
+        EXPECT_EQ(cfg.directory(), omplappDir());
+    }
+    const IniConfig maze = IniConfig::load(omplappDir() + "/Maze_planar.cfg");
+    EXPECT_DOUBLE_EQ(maze.requireNumber("problem", "goal.theta"), 0.802851455917);
+    EXPECT_DOUBLE_EQ(maze.requireNumber("problem", "volume.min.x"), -55.0);
+    EXPECT_EQ(maze.section("planner").size(), 7u);
+    EXPECT_EQ(maze.section("planner").front()->key, "est");
+    EXPECT_EQ(maze.section("planner").front()->value, "");
+}
+
+TEST(IniConfig, ErrorsNameFileAndLine)
+{
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[problem]\nname = x\nstart.x = 1O\n", "a.cfg").requireNumber("problem", "start.x"); }),
+              "a.cfg:3: key 'start.x': '1O' is not a number");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[problem]\nstart.x = nan\n", "a.cfg").requireNumber("problem", "start.x"); }),
+              "a.cfg:2: key 'start.x': 'nan' is not finite");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[problem]\nthis is no key\n", "b.cfg"); }),
+              "b.cfg:2: expected 'key = value', got 'this is no key'");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("start.x = 1\n", "c.cfg"); }), "c.cfg:1: key outside of any [section]");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[problem\n", "d.cfg"); }), "d.cfg:1: malformed section header '[problem'");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[p]\na=1\n# c\na = 2\n", "e.cfg"); }),
+              "e.cfg:4: key 'a' already given on line 2");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[p]\n[p]\n", "f.cfg"); }), "f.cfg:2: section [p] given twice");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[benchmark]\n", "g.cfg").requireNumber("benchmark", "time_limit"); }),
+              "g.cfg: missing key 'time_limit' in [benchmark]");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[b]\nrun_count = 2.5\n", "h.cfg").integer("b", "run_count", 1); }),
+              "h.cfg:2: key 'run_count': '2.5' is not a whole number >= 0");
+    EXPECT_EQ(errorOf([] { IniConfig::load("/nonexistent/x.cfg"); }).rfind("/nonexistent/x.cfg: cannot open", 0), 0u);
+}
+
+TEST(IniConfig, UnknownKeysSuggestTheNearest)
+{
+    const IniConfig cfg = IniConfig::parse("[problem]\nstart.x = 1\nstrat.y = 2\nturningradius = 3\n", "k.cfg");
+    cfg.requireNumber("problem", "start.x");
+    cfg.use("problem", "turningradius");
+    const std::vector<std::string> known = {"start.x", "start.y", "start.theta", "turningradius"};
+    EXPECT_EQ(errorOf([&] { cfg.rejectUnused("problem", known); }),
+              "k.cfg:3: unknown key 'strat.y' in [problem] (did you mean 'start.y'?)");
+    const IniConfig far = IniConfig::parse("[problem]\nzzzzzz = 1\n", "z.cfg");
+    EXPECT_EQ(errorOf([&] { far.rejectUnused("problem", known); }), "z.cfg:2: unknown key 'zzzzzz' in [problem]");
+    EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
+    EXPECT_EQ(editDistance("", "abc"), 3u);
+    EXPECT_EQ(*nearest("rrt.rang", {"rrt.range", "rrt.goal_bias"}), "rrt.range");
+}
+
+TEST(IniConfig, CommentsBlanksAndBooleans)
+{
+    const IniConfig cfg = IniConfig::parse("; top\n\n[benchmark]\n  save_paths = TRUE  \n# x\nquiet=off\n", "c.cfg");
+    EXPECT_TRUE(cfg.boolean("benchmark", "save_paths", false));
+    EXPECT_FALSE(cfg.boolean("benchmark", "quiet", true));
+    EXPECT_TRUE(cfg.boolean("benchmark", "absent", true));
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[b]\nx = maybe\n", "b.cfg").boolean("b", "x", false); }),
+              "b.cfg:2: key 'x': 'maybe' is not true/false");
+}
