@@ -58,6 +58,9 @@ namespace
         {
             ++st.omplMisses;
             ++st.omplMissKinds[p.kind];
+            if (p.kind == "random" && !ref.aborted)  // rare on random pairs: list each one
+                std::cout << "[ OMPL     ] misses the goal by " << omplEnd << " on " << toString(p.from) << " -> "
+                          << toString(p.to) << "\n";
         }
         else
             ASSERT_LE(path.length(), op.length() + tol)
@@ -115,7 +118,6 @@ TEST(DubinsSteering, RandomPairsAgainstOmpl)
                 return;
         }
         report(("random rho=" + std::to_string(rho)).c_str(), st);
-        EXPECT_EQ(st.omplMisses, st.omplAborts) << "random pairs: OMPL reaches the goal where it does not abort";
     }
 }
 

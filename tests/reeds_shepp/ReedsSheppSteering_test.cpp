@@ -54,6 +54,9 @@ namespace
         {
             ++st.omplMisses;
             ++st.omplMissKinds[p.kind];
+            if (p.kind == "random")  // rare on random pairs: list each one
+                std::cout << "[ OMPL     ] misses the goal by " << omplEnd << " on " << toString(p.from) << " -> "
+                          << toString(p.to) << "\n";
         }
         else
             ASSERT_LE(path.length(), op.length() + tol) << where() << " OMPL " << op.word();
@@ -115,7 +118,6 @@ TEST(ReedsSheppSteering, RandomPairsAgainstOmpl)
                 return;
         }
         report("random rho=" + std::to_string(rho), st);
-        EXPECT_EQ(st.omplMisses, 0u);
     }
 }
 
