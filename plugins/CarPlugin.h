@@ -8,6 +8,7 @@
 
 #include "kinosteer/ompl/CarPropagator.h"
 #include "kinosteer/ompl/SteeringMotionValidator.h"
+#include "kinosteer/collision/PathTraversal.h"
 #include "kinosteer/plugin/SystemPlugin.h"
 
 namespace kinosteer::plugins
@@ -42,6 +43,11 @@ namespace kinosteer::plugins
         s.steeringSpace = space;
         s.steeringValidator = [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::MotionValidatorPtr {
             return std::make_shared<SteeringMotionValidator<Space>>(si);
+        };
+        const Space *raw = space.get();
+        s.traversal = [raw](const ompl::base::State *a,
+                            const ompl::base::State *b) -> std::unique_ptr<collision::PathTraversal> {
+            return std::make_unique<collision::CarPathTraversal>(poseOf(a), raw->path(a, b).path);
         };
         s.controlStateSpace = space;
         s.controlSpace = std::make_shared<CarControlSpace>(space, speed, 1.0 / rho, reverse);

@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "kinosteer/collision/PathTraversal.h"
 #include "kinosteer/core/Pose2.h"
 
 namespace kinosteer::plugin
@@ -61,6 +62,10 @@ namespace kinosteer::plugin
         /// the steering function (geometric planners), and a motion validator along it.
         ompl::base::StateSpacePtr steeringSpace;
         std::function<ompl::base::MotionValidatorPtr(const ompl::base::SpaceInformationPtr &)> steeringValidator;
+        /// The exact steering curve between two states with bounds on its speeds, for the
+        /// continuous (clearance-based) collision check of analytical connections.
+        std::function<std::unique_ptr<collision::PathTraversal>(const ompl::base::State *, const ompl::base::State *)>
+            traversal;
         /// Sampled connections: the state space of the control planners, its controls, and
         /// a propagator; @p steer asks for one whose canSteer() is true.
         ompl::base::StateSpacePtr controlStateSpace;

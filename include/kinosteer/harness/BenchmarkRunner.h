@@ -1,0 +1,63 @@
+#pragma once
+/// @file BenchmarkRunner.h
+/// Runs an OMPL.app-style benchmark config: every [planner] in every connection mode, each
+/// run in its own child process (a crash or a memory-limit overrun is recorded and the
+/// benchmark goes on), with recorded per-run seeds, and returns the OMPL log experiment.
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "kinosteer/harness/BenchmarkLog.h"
+#include "kinosteer/harness/IniConfig.h"
+#include "kinosteer/harness/Planners.h"
+
+namespace kinosteer::harness
+{
+    /// Command-line overrides and run control.
+    struct BenchmarkOptions
+    {
+        std::string pluginPath;    ///< colon-separated, searched first
+        std::string resourcePath;  ///< colon-separated, after the config's directory
+        long runCount{-1};         ///< overrides [benchmark] run_count when ≥ 0
+        double timeLimit{-1.0};    ///< overrides [benchmark] time_limit when > 0
+        long seed{-1};             ///< overrides [benchmark] seed when ≥ 0
+        unsigned int shardIndex{0}, shardCount{1};  ///< run the runs i with i % count == index
+        unsigned int jobs{1};      ///< child processes at once
+        bool progress{false};      ///< progress bar on stderr
+        bool quiet{false};
+    };
+
+    /// One run's drawing data, for the report (workspace poses along the path).
+    struct RunPath
+    {
+        std::string planner;
+        unsigned int run{0};
+        bool solved{false};
+        double length{0.0};
+        std::vector<std::array<double, 3>> poses;
+    };
+
+    /// What the report draws of the problem.
+    struct ProblemDrawing
+    {
+        std::array<double, 4> bounds{};  ///< xmin, ymin, xmax, ymax
+        std::vector<std::vector<std::array<double, 2>>> polygons;
+        std::vector<std::array<double, 3>> circles;  ///< cx, cy, r
+        std::array<double, 3> start{}, goal{};
+    };
+
+    struct BenchmarkResult
+    {
+        Experiment experiment;
+        ProblemDrawing drawing;
+        std::vector<RunPath> paths;  ///< the best solved path of each planner (for the report)
+        std::vector<std::string> warnings;
+    };
+
+    /// Validates @p config completely (keys, system, planners, world, start and goal) and
+    /// runs it.
+    /// @throws ConfigError / std::runtime_error with file:line before any planning on bad input.
+    BenchmarkResult runBenchmark(const IniConfig &config, const BenchmarkOptions &options);
+}  // namespace kinosteer::harness

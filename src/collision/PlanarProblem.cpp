@@ -1,0 +1,133 @@
+#include "kinosteer/collision/PlanarProblem.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace kinosteer::collision
+{
+    namespace
+    {
+        std::string trim(const std::string &s)
+        {
+            const auto b = s.find_first_not_of(" \t\r\n");
+            if (b == std::string::npos)
+                return {};
+            const auto e = s.find_last_not_of(" \t\r\n");
+            return s.substr(b, e - b + 1);
+        }
+
+        double number(const std::map<std::string, std::string> &keys, const std::string &key,
+                      const std::string &source)
+        {
+            const auto it = keys.find(key);
+            if (it == keys.end())
+                throw std::invalid_argument(source + ": [problem] has no '" + key + "'");
+            std::size_t used = 0;
+            double v = 0.0;
+            try
+            {
+                v = std::stod(it->second, &used);
+            }
+            catch (const std::exception &)
+            {
+                used = 0;
+            }
+            if (used != it->second.size() || it->second.empty())
+                throw std::invalid_argument(source + ": '" + key + " = " + it->second + "' is not a number");
+            if (!std::isfinite(v))
+                throw std::invalid_argument(source + ": '" + key + " = " + it->second + "' is not finite");
+            return v;
+        }
+    }  // namespace
+
+    ResourceResolver PlanarProblem::resolver(std::vector<std::string> extra) const
+    {
+        if (configPath.empty())
+            return ResourceResolver(std::string(), std::move(extra));
+        return ResourceResolver::forConfig(configPath, std::move(extra));
+    }
+
+    PlanarProblem parsePlanarProblem(const std::string &text, const std::string &source)
+    {
+        PlanarProblem p;
+        std::istringstream in(text);
+        std::string line, section;
+        while (std::getline(in, line))
+        {
+            line = trim(line);
+            if (line.empty() || line[0] == '#' || line[0] == ';')
+                continue;
+            if (line.front() == '[' && line.back() == ']')
+            {
+                section = trim(line.substr(1, line.size() - 2));
+                continue;
+            }
+            if (section != "problem")
+                continue;
+            const auto eq = line.find('=');
+            if (eq == std::string::npos)
+                continue;
+            p.keys[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
+        }
+        if (auto it = p.keys.find("name"); it != p.keys.end())
+            p.name = it->second;
+        p.start = {number(p.keys, "start.x", source), number(p.keys, "start.y", source),
+                   number(p.keys, "start.theta", source)};
+        p.goal = {number(p.keys, "goal.x", source), number(p.keys, "goal.y", source),
+                  number(p.keys, "goal.theta", source)};
+        const char *vol[] = {"volume.min.x", "volume.min.y", "volume.max.x", "volume.max.y"};
+        int present = 0;
+        for (const char *k : vol)
+            present += p.keys.count(k) ? 1 : 0;
+        if (present == 4)
+        {
+            Bounds2 b{number(p.keys, vol[0], source), number(p.keys, vol[1], source), number(p.keys, vol[2], source),
+                      number(p.keys, vol[3], source)};
+            requireValid(b, source + ": volume");
+            p.bounds = b;
+        }
+        else if (present != 0)
+            throw std::invalid_argument(source + ": volume.min/max.x/y must be given all four or not at all");
+        return p;
+    }
+
+    PlanarProblem readPlanarProblem(const std::string &path)
+    {
+        std::ifstream in(path);
+        if (!in)
+            throw ResourceNotFoundError("config '" + path + "' cannot be opened for reading");
+        std::stringstream ss;
+        ss << in.rdbuf();
+        PlanarProblem p = parsePlanarProblem(ss.str(), path);
+        p.configPath = path;
+        return p;
+    }
+
+    World loadWorld(const PlanarProblem &problem, const ResourceResolver &resolver)
+    {
+        World w;
+        if (auto it = problem.keys.find("world.primitives"); it != problem.keys.end())
+            w = World::fromString(it->second, resolver,
+                                  (problem.configPath.empty() ? std::string("<config>") : problem.configPath) +
+                                      " [problem] world.primitives");
+        else if (auto jt = problem.keys.find("world"); jt != problem.keys.end())
+            w = World::fromFile(jt->second, resolver);
+        else
+            throw std::invalid_argument("config '" + problem.configPath +
+                                        "': [problem] has neither 'world' nor 'world.primitives'");
+        if (problem.bounds)
+            w.setBounds(*problem.bounds);
+        return w;
+    }
+
+    Footprint loadFootprint(const PlanarProblem &problem, const ResourceResolver &resolver, Footprint::MeshMode mode)
+    {
+        if (auto it = problem.keys.find("robot.footprint"); it != problem.keys.end())
+            return Footprint::fromString(it->second, resolver);
+        if (auto jt = problem.keys.find("robot"); jt != problem.keys.end())
+            return Footprint::fromMesh(resolver.resolve(jt->second), mode);
+        throw std::invalid_argument("config '" + problem.configPath +
+                                    "': [problem] has neither 'robot' nor 'robot.footprint'");
+    }
+}  // namespace kinosteer::collision

@@ -1,0 +1,763 @@
+// kinosteer_benchmark's engine: config → problem → planners × modes × runs → OMPL log.
+
+#include "kinosteer/harness/BenchmarkRunner.h"
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "kinosteer/Version.h"
+#include "kinosteer/collision/CollisionChecker.h"
+#include "kinosteer/collision/CollisionStateValidityChecker.h"
+#include "kinosteer/collision/ContinuousMotionValidator.h"
+#include "kinosteer/collision/PlanarProblem.h"
+#include "kinosteer/core/Angle.h"
+#include "kinosteer/harness/PluginLoader.h"
+
+namespace kinosteer::harness
+{
+    namespace ob = ompl::base;
+    namespace oc = ompl::control;
+    namespace og = ompl::geometric;
+
+    namespace
+    {
+        /// [problem] keys the harness reads itself (the system's plugin reads its own).
+        const std::vector<std::string> kProblemKeys = {
+            "name",         "system",       "control",      "robot",        "world",        "world.primitives",
+            "robot.footprint", "start.x",   "start.y",      "start.theta",  "goal.x",       "goal.y",
+            "goal.theta",   "volume.min.x", "volume.min.y", "volume.max.x", "volume.max.y", "goal_tolerance",
+            "statespace",   "objective"};
+        const std::vector<std::string> kBenchmarkKeys = {"time_limit", "mem_limit", "run_count", "output",
+                                                         "save_paths", "seed", "connections"};
+
+        /// The plugin's view of [problem].
+        class ConfigKeys : public plugin::Keys
+        {
+        public:
+            explicit ConfigKeys(const IniConfig &c) : c_(c) {}
+            bool has(const std::string &k) const override { return c_.has("problem", k); }
+            double number(const std::string &k, double fallback) const override
+            {
+                return c_.number("problem", k, fallback);
+            }
+            std::string string(const std::string &k, const std::string &fallback) const override
+            {
+                return c_.string("problem", k, fallback);
+            }
+            [[noreturn]] void fail(const std::string &k, const std::string &m) const override
+            {
+                const IniEntry *e = c_.find("problem", k);
+                throw ConfigError((e ? c_.where(*e) : c_.path()) + ": key '" + k + "' " + m);
+            }
+
+        private:
+            const IniConfig &c_;
+        };
+
+        /// Counts validity checks (the "collision checks" of a run).
+        class CountingChecker : public ob::StateValidityChecker
+        {
+        public:
+            CountingChecker(const ob::SpaceInformationPtr &si, ob::StateValidityCheckerPtr inner)
+              : StateValidityChecker(si), inner_(std::move(inner))
+            {
+            }
+            bool isValid(const ob::State *s) const override
+            {
+                ++count;
+                return inner_->isValid(s);
+            }
+            double clearance(const ob::State *s) const override { return inner_->clearance(s); }
+            mutable std::atomic<long> count{0};
+
+        private:
+            ob::StateValidityCheckerPtr inner_;
+        };
+
+        std::string fmt(double v)
+        {
+            if (std::isnan(v))
+                return "nan";
+            if (std::isinf(v))
+                return "inf";
+            std::ostringstream o;
+            o << std::setprecision(12) << v;
+            return o.str();
+        }
+
+        /// Workspace length and cusps of a dense pose sequence: Σ‖Δp‖, and sign changes of
+        /// the motion along the heading.
+        void measure(const std::vector<std::array<double, 3>> &poses, double &length, int &cusps)
+        {
+            length = 0.0;
+            cusps = 0;
+            int gear = 0;
+            for (std::size_t i = 1; i < poses.size(); ++i)
+            {
+                const double dx = poses[i][0] - poses[i - 1][0], dy = poses[i][1] - poses[i - 1][1];
+                const double d = std::hypot(dx, dy);
+                length += d;
+                if (d < 1e-9)
+                    continue;
+                const double along = dx * std::cos(poses[i - 1][2]) + dy * std::sin(poses[i - 1][2]);
+                const int g = along >= 0 ? 1 : -1;
+                if (gear != 0 && g != gear)
+                    ++cusps;
+                gear = g;
+            }
+        }
+
+        struct Problem
+        {
+            std::string name;
+            std::shared_ptr<LoadedSystem> system;
+            plugin::SystemSetup setup;
+            std::shared_ptr<const collision::CollisionChecker> checker;
+            Pose2 start, goal;
+            double goalTolerance{1e-6};
+            ob::RealVectorBounds bounds{2};
+            double timeLimit{1.0}, memLimit{0.0};
+            unsigned int runCount{1};
+            unsigned long seed{1};
+            std::vector<ConnectionMode> modes;
+            std::vector<std::pair<std::string, std::map<std::string, std::string>>> planners;  // name, params
+        };
+
+        /// What a child reports back, one "key\tvalue" per line.
+        struct RunOutcome
+        {
+            std::map<std::string, std::string> props;
+            std::vector<std::vector<std::string>> progress;
+            std::vector<std::array<double, 3>> poses;
+            bool ok{false};
+        };
+
+        void sendLine(int fd, const std::string &line)
+        {
+            const std::string l = line + "\n";
+            std::size_t done = 0;
+            while (done < l.size())
+            {
+                const ssize_t w = ::write(fd, l.data() + done, l.size() - done);
+                if (w <= 0)
+                    return;
+                done += static_cast<std::size_t>(w);
+            }
+        }
+
+        /// The work of one run, in the child process.
+        void childRun(const Problem &pb, const PlannerVariant &v, const std::map<std::string, std::string> &params,
+                      unsigned long seed, int fd)
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+            if (pb.memLimit > 0)
+            {
+                struct rlimit rl;
+                rl.rlim_cur = rl.rlim_max = static_cast<rlim_t>(pb.memLimit * 1024.0 * 1024.0);
+                setrlimit(RLIMIT_AS, &rl);
+            }
+            const plugin::SystemSetup &s = pb.setup;
+            ob::SpaceInformationPtr si;
+            oc::SpaceInformationPtr csi;
+            if (v.geometric)
+                si = std::make_shared<ob::SpaceInformation>(s.steeringSpace);
+            else
+            {
+                csi = std::make_shared<oc::SpaceInformation>(s.controlStateSpace, s.controlSpace);
+                csi->setStatePropagator(s.propagator(csi.get(), v.steered));
+                csi->setPropagationStepSize(s.propagationStep);
+                csi->setMinMaxControlDuration(s.minControlSteps, s.maxControlSteps);
+                si = csi;
+            }
+            auto inner = std::make_shared<collision::CollisionStateValidityChecker>(si, pb.checker, s.pose);
+            auto counting = std::make_shared<CountingChecker>(si, inner);
+            si->setStateValidityChecker(counting);
+            if (v.geometric && s.traversal)
+                si->setMotionValidator(
+                    std::make_shared<collision::ContinuousMotionValidator>(si, pb.checker, s.traversal));
+            else if (v.geometric && s.steeringValidator)
+                si->setMotionValidator(s.steeringValidator(si));
+            si->setup();
+            auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+            ob::State *start = si->allocState(), *goal = si->allocState();
+            s.setPose(start, pb.start);
+            s.setPose(goal, pb.goal);
+            pdef->addStartState(start);
+            auto g = std::make_shared<ob::GoalState>(si);
+            g->setState(goal);
+            g->setThreshold(pb.goalTolerance);
+            pdef->setGoal(g);
+            auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+            pdef->setOptimizationObjective(objective);
+            ob::PlannerPtr planner = v.geometric ? v.makeGeometric(si) : v.makeControl(csi);
+            for (const auto &[k, val] : params)
+                planner->params().setParam(k, val);
+            planner->setProblemDefinition(pdef);
+            planner->setup();
+
+            // Best cost over time, sampled every 0.1 s while the planner runs.
+            std::atomic<bool> done{false};
+            std::vector<std::pair<double, double>> samples;
+            const auto t0 = std::chrono::steady_clock::now();
+            std::thread sampler([&] {
+                while (!done.load())
+                {
+                    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                    if (done.load())
+                        break;
+                    double best = INFINITY;
+                    if (pdef->hasExactSolution())
+                        best = pdef->getSolutionPath()->cost(objective).value();
+                    samples.emplace_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                                         best);
+                }
+            });
+            ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(pb.timeLimit));
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            done = true;
+            sampler.join();
+
+            const bool haveSolution = pdef->hasSolution();
+            const bool exact = pdef->hasExactSolution();
+            sendLine(fd, "time REAL\t" + fmt(elapsed));
+            sendLine(fd, "status ENUM\t" + std::to_string(static_cast<int>(ob::PlannerStatus::StatusType(status))));
+            sendLine(fd, "solved BOOLEAN\t" + std::string(exact ? "1" : "0"));
+            sendLine(fd, "collision checks INTEGER\t" + std::to_string(counting->count.load()));
+            sendLine(fd, "seed INTEGER\t" + std::to_string(seed));
+            ob::PlannerData data(si);
+            planner->getPlannerData(data);
+            sendLine(fd, "graph states INTEGER\t" + std::to_string(data.numVertices()));
+            if (haveSolution)
+            {
+                sendLine(fd, "approximate solution BOOLEAN\t" + std::string(exact ? "0" : "1"));
+                const ob::PathPtr path = pdef->getSolutionPath();
+                std::vector<std::array<double, 3>> poses;
+                double duration = NAN;
+                double cost = path->cost(objective).value();
+                const ob::State *last = nullptr;
+                if (v.geometric)
+                {
+                    og::PathGeometric dense(*path->as<og::PathGeometric>());
+                    dense.interpolate(std::max<unsigned int>(200, dense.getStateCount() * 20));
+                    for (std::size_t i = 0; i < dense.getStateCount(); ++i)
+                    {
+                        const Pose2 p = s.pose(dense.getState(i));
+                        poses.push_back({p.x, p.y, p.theta});
+                    }
+                    last = path->as<og::PathGeometric>()->getStates().back();
+                }
+                else
+                {
+                    oc::PathControl &pc = *path->as<oc::PathControl>();
+                    duration = pc.length();  // PathControl::length() is the total duration
+                    cost = duration;
+                    last = pc.getStates().back();
+                    pc.interpolate();  // the propagated states, one per step (not steering curves)
+                    og::PathGeometric geo = pc.asGeometric();
+                    for (std::size_t i = 0; i < geo.getStateCount(); ++i)
+                    {
+                        const Pose2 p = s.pose(geo.getState(i));
+                        poses.push_back({p.x, p.y, p.theta});
+                    }
+                }
+                double length = 0.0;
+                int cusps = 0;
+                measure(poses, length, cusps);
+                sendLine(fd, "goal distance REAL\t" + fmt(g->distanceGoal(last)));
+                sendLine(fd, "path length REAL\t" + fmt(length));
+                sendLine(fd, "duration REAL\t" + fmt(duration));
+                sendLine(fd, "cost REAL\t" + fmt(cost));
+                sendLine(fd, "cusps INTEGER\t" + std::to_string(cusps));
+                for (const auto &p : poses)
+                    sendLine(fd, "pose\t" + fmt(p[0]) + " " + fmt(p[1]) + " " + fmt(p[2]));
+            }
+            if (exact && (samples.empty() || std::isinf(samples.back().second)))
+                samples.emplace_back(elapsed, pdef->getSolutionPath()->cost(objective).value());
+            for (const auto &[t, c] : samples)
+                sendLine(fd, "progress\t" + fmt(t) + " " + fmt(c));
+            sendLine(fd, "end\t1");
+            si->freeState(start);
+            si->freeState(goal);
+        }
+
+        RunOutcome parseOutcome(const std::string &text)
+        {
+            RunOutcome r;
+            std::istringstream in(text);
+            std::string line;
+            while (std::getline(in, line))
+            {
+                const auto tab = line.find('\t');
+                if (tab == std::string::npos)
+                    continue;
+                const std::string k = line.substr(0, tab), v = line.substr(tab + 1);
+                if (k == "pose")
+                {
+                    std::array<double, 3> p{};
+                    std::istringstream ps(v);
+                    ps >> p[0] >> p[1] >> p[2];
+                    r.poses.push_back(p);
+                }
+                else if (k == "progress")
+                {
+                    std::istringstream ps(v);
+                    std::string a, b;
+                    ps >> a >> b;
+                    r.progress.push_back({a, b});
+                }
+                else if (k == "end")
+                    r.ok = true;
+                else
+                    r.props[k] = v;
+            }
+            return r;
+        }
+
+        /// A deterministic per-run seed from the experiment seed, the planner and the run.
+        unsigned long runSeed(unsigned long base, const std::string &planner, unsigned int run)
+        {
+            std::uint64_t h = 1469598103934665603ull ^ base;
+            for (char c : planner)
+                h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+            h = (h ^ run) * 1099511628211ull;
+            return static_cast<unsigned long>((h >> 16) % 2000000000ull) + 1;
+        }
+
+        Problem buildProblem(const IniConfig &cfg, const BenchmarkOptions &opt, std::vector<std::string> &warnings)
+        {
+            Problem pb;
+            if (!cfg.hasSection("problem"))
+                throw ConfigError(cfg.path() + ": missing [problem] section");
+            for (const auto &sec : {"problem", "benchmark", "planner"})
+                (void)sec;
+            pb.name = cfg.string("problem", "name", "kinosteer");
+            // The system: ours, or OMPL.app's `control`.
+            std::string system = cfg.string("problem", "system", "");
+            if (system.empty())
+            {
+                const std::string control = cfg.string("problem", "control", "");
+                const IniEntry *ce = cfg.find("problem", "control");
+                if (control == "kinematic_car")
+                {
+                    system = "reeds_shepp";
+                    warnings.push_back(cfg.where(*ce) +
+                                       ": OMPL.app's kinematic_car is planned as the reeds_shepp system");
+                }
+                else if (!control.empty())
+                    throw ConfigError(cfg.where(*ce) + ": control = " + control +
+                                      " is an OMPL.app system Kinosteer does not support (supported: kinematic_car, or "
+                                      "system = dubins | reeds_shepp | unicycle_sinusoid | lqr_double_integrator)");
+                else
+                    throw ConfigError(cfg.path() + ": [problem] names no system: add system = NAME (e.g. dubins)");
+            }
+            if (cfg.has("problem", "statespace") && cfg.string("problem", "statespace", "") != "SE2")
+                throw ConfigError(cfg.where(*cfg.find("problem", "statespace")) + ": statespace = " +
+                                  cfg.string("problem", "statespace", "") +
+                                  ": only planar (SE2) problems are supported");
+            PluginLoader loader(opt.pluginPath);
+            try
+            {
+                pb.system = loader.load(system);
+            }
+            catch (const PluginError &e)
+            {
+                const IniEntry *se = cfg.find("problem", "system");
+                throw ConfigError((se ? cfg.where(*se) : cfg.path()) + ": " + e.what());
+            }
+            // Geometry through the collision module (reads start, goal, volume, world, robot).
+            std::ifstream in(cfg.path());
+            std::stringstream text;
+            text << in.rdbuf();
+            collision::PlanarProblem planar = collision::parsePlanarProblem(text.str(), cfg.path());
+            for (const auto &k : kProblemKeys)
+                if (cfg.has("problem", k))
+                    cfg.use("problem", k);
+            if (!planar.bounds)
+                throw ConfigError(cfg.path() + ": [problem] needs volume.min.x/y and volume.max.x/y");
+            std::vector<std::string> extra;
+            std::stringstream rp(opt.resourcePath);
+            std::string item;
+            while (std::getline(rp, item, ':'))
+                if (!item.empty())
+                    extra.push_back(item);
+            const collision::ResourceResolver resolver = planar.resolver(extra);
+            collision::World world = collision::loadWorld(planar, resolver);
+            collision::Footprint robot = collision::loadFootprint(planar, resolver);
+            pb.checker = std::make_shared<collision::CollisionChecker>(world, robot, planar.bounds);
+            pb.start = planar.start;
+            pb.goal = planar.goal;
+            pb.bounds.setLow(0, planar.bounds->xmin);
+            pb.bounds.setLow(1, planar.bounds->ymin);
+            pb.bounds.setHigh(0, planar.bounds->xmax);
+            pb.bounds.setHigh(1, planar.bounds->ymax);
+            const ConfigKeys keys(cfg);
+            pb.setup = pb.system->system().create(keys, pb.bounds);
+            std::vector<std::string> known = kProblemKeys;
+            for (const auto &k : pb.system->system().keys())
+            {
+                known.push_back(k.key);
+                if (cfg.has("problem", k.key))
+                    cfg.use("problem", k.key);
+            }
+            cfg.rejectUnused("problem", known);
+            pb.goalTolerance = cfg.number("problem", "goal_tolerance", 1e-6);
+            if (!(pb.goalTolerance > 0))
+                throw ConfigError(cfg.where(*cfg.find("problem", "goal_tolerance")) + ": goal_tolerance must be > 0");
+            auto poseWhere = [&](const char *k) {
+                const IniEntry *e = cfg.find("problem", k);
+                return e ? cfg.where(*e) : cfg.path();
+            };
+            if (!pb.checker->isValid(pb.start))
+                throw ConfigError(poseWhere("start.x") + ": the start " + toString(pb.start) +
+                                  " is in collision or outside the volume");
+            if (!pb.checker->isValid(pb.goal))
+                throw ConfigError(poseWhere("goal.x") + ": the goal " + toString(pb.goal) +
+                                  " is in collision or outside the volume");
+
+            // [benchmark]
+            // Config values are always read (and so validated); command-line options override them.
+            pb.timeLimit = cfg.number("benchmark", "time_limit", 10.0);
+            if (!(pb.timeLimit > 0))
+                throw ConfigError(cfg.where(*cfg.find("benchmark", "time_limit")) + ": time_limit must be > 0");
+            if (opt.timeLimit > 0)
+                pb.timeLimit = opt.timeLimit;
+            pb.memLimit = cfg.number("benchmark", "mem_limit", 0.0);
+            if (pb.memLimit < 0)
+                throw ConfigError(cfg.where(*cfg.find("benchmark", "mem_limit")) + ": mem_limit must be >= 0 (MB)");
+            pb.runCount = static_cast<unsigned int>(cfg.integer("benchmark", "run_count", 10));
+            if (opt.runCount >= 0)
+                pb.runCount = static_cast<unsigned int>(opt.runCount);
+            pb.seed = static_cast<unsigned long>(cfg.integer("benchmark", "seed", 1));
+            if (opt.seed >= 0)
+                pb.seed = static_cast<unsigned long>(opt.seed);
+            const std::string conn = cfg.string("benchmark", "connections", "sampled,analytical");
+            std::stringstream cs(conn);
+            while (std::getline(cs, item, ','))
+            {
+                if (item == "sampled")
+                    pb.modes.push_back(ConnectionMode::Sampled);
+                else if (item == "analytical")
+                    pb.modes.push_back(ConnectionMode::Analytical);
+                else
+                    throw ConfigError(cfg.where(*cfg.find("benchmark", "connections")) + ": unknown connection mode '" +
+                                      item + "' (sampled, analytical)");
+            }
+            for (const auto &k : {"output", "save_paths"})
+                if (cfg.has("benchmark", k))
+                    cfg.use("benchmark", k);
+            cfg.rejectUnused("benchmark", kBenchmarkKeys);
+
+            // [planner]: name= enables, name.param=value configures.
+            std::map<std::string, std::map<std::string, std::string>> params;
+            std::vector<std::string> order;
+            for (const IniEntry *e : cfg.section("planner"))
+            {
+                const auto dot = e->key.find('.');
+                const std::string name = e->key.substr(0, dot);
+                const auto known = knownPlanners();
+                if (std::find(known.begin(), known.end(), name) == known.end())
+                {
+                    std::string msg = cfg.where(*e) + ": unknown planner '" + name + "'";
+                    if (auto s = nearest(name, known))
+                        msg += " (did you mean '" + *s + "'?)";
+                    throw ConfigError(msg);
+                }
+                if (dot == std::string::npos)
+                {
+                    if (!params.count(name))
+                        order.push_back(name);
+                    params[name];
+                }
+                else
+                    params[name][e->key.substr(dot + 1)] = e->value;
+                cfg.use("planner", e->key);
+            }
+            if (order.empty())
+                throw ConfigError(cfg.path() + ": [planner] enables no planner (e.g. rrt=)");
+            for (const auto &n : order)
+                pb.planners.emplace_back(n, params[n]);
+            return pb;
+        }
+    }  // namespace
+
+    BenchmarkResult runBenchmark(const IniConfig &cfg, const BenchmarkOptions &opt)
+    {
+        BenchmarkResult result;
+        Problem pb = buildProblem(cfg, opt, result.warnings);
+        {
+            ProblemDrawing &d = result.drawing;
+            d.bounds = {pb.bounds.low[0], pb.bounds.low[1], pb.bounds.high[0], pb.bounds.high[1]};
+            d.start = {pb.start.x, pb.start.y, pb.start.theta};
+            d.goal = {pb.goal.x, pb.goal.y, pb.goal.theta};
+            for (const auto &o : pb.checker->world().obstacles())
+            {
+                if (o.kind == collision::Obstacle::Kind::Circle)
+                    d.circles.push_back({o.center.x, o.center.y, o.radius});
+                else
+                {
+                    std::vector<std::array<double, 2>> poly;
+                    for (const auto &v : o.vertices)
+                        poly.push_back({v.x, v.y});
+                    d.polygons.push_back(poly);
+                }
+            }
+        }
+
+        // Every (variant, run) job, validated before anything runs.
+        struct Job
+        {
+            std::size_t variant;
+            unsigned int run;
+        };
+        std::vector<PlannerVariant> variants;
+        std::vector<std::map<std::string, std::string>> variantParams;
+        std::map<std::string, std::set<std::string>> accepted;  // planner → parameters some variant has
+        for (ConnectionMode m : pb.modes)
+            for (const auto &[name, params] : pb.planners)
+                for (PlannerVariant &v : plannerVariants(name, m))
+                {
+                    if (v.needsSymmetry && !pb.setup.symmetric)
+                    {
+                        result.warnings.push_back("refused " + v.label + ": " + name +
+                                                  " needs a symmetric distance and this system's is asymmetric");
+                        continue;
+                    }
+                    // Parameters are checked on a throwaway instance; each variant gets the
+                    // ones it has (geometric RRT has `range`, control RRT does not).
+                    ob::PlannerPtr probe;
+                    if (v.geometric)
+                        probe = v.makeGeometric(std::make_shared<ob::SpaceInformation>(pb.setup.steeringSpace));
+                    else
+                        probe = v.makeControl(std::make_shared<oc::SpaceInformation>(pb.setup.controlStateSpace,
+                                                                                      pb.setup.controlSpace));
+                    std::map<std::string, std::string> mine;
+                    for (const auto &[k, val] : params)
+                        if (probe->params().hasParam(k))
+                        {
+                            if (!probe->params().setParam(k, val))
+                                throw ConfigError(cfg.path() + ": planner " + name + ": bad value '" + val + "' for " +
+                                                  k);
+                            mine[k] = val;
+                            accepted[name].insert(k);
+                        }
+                    variants.push_back(v);
+                    variantParams.push_back(mine);
+                }
+        for (const auto &[name, params] : pb.planners)
+            for (const auto &kv : params)
+                if (!accepted[name].count(kv.first))
+                    throw ConfigError(cfg.path() + ": planner " + name + " has no parameter '" + kv.first + "'");
+        if (variants.empty())
+            throw ConfigError(cfg.path() + ": no planner runs in the requested connection modes");
+        std::vector<Job> jobs;
+        std::size_t index = 0;
+        for (std::size_t v = 0; v < variants.size(); ++v)
+            for (unsigned int r = 0; r < pb.runCount; ++r, ++index)
+                if (index % opt.shardCount == opt.shardIndex)
+                    jobs.push_back({v, r});
+
+        Experiment &e = result.experiment;
+        e.name = pb.name;
+        e.omplVersion = KINOSTEER_OMPL_VERSION;
+        char host[256] = "unknown";
+        gethostname(host, sizeof host);
+        e.host = host;
+        {
+            std::time_t now = std::time(nullptr);
+            char buf[64];
+            std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", std::gmtime(&now));
+            e.startTime = buf;
+        }
+        e.seed = pb.seed;
+        e.timeLimit = pb.timeLimit;
+        e.memoryLimit = pb.memLimit;
+        e.runCount = pb.runCount;
+        e.properties["kinosteer version STRING"] = KINOSTEER_VERSION;
+        e.properties["system STRING"] = pb.system->system().name();
+        e.properties["shard STRING"] = std::to_string(opt.shardIndex) + "/" + std::to_string(opt.shardCount);
+        e.properties["config STRING"] = cfg.path();
+        std::ostringstream setup;
+        setup << "Kinosteer " << KINOSTEER_VERSION << " benchmark of " << cfg.path() << "\nsystem "
+              << pb.system->system().name() << " (" << pb.system->path() << ")\nstart " << toString(pb.start)
+              << "\ngoal " << toString(pb.goal) << " tolerance " << pb.goalTolerance << "\n";
+        for (const auto &w : result.warnings)
+            setup << "warning: " << w << "\n";
+        e.setup = setup.str();
+        e.planners.resize(variants.size());
+        for (std::size_t v = 0; v < variants.size(); ++v)
+        {
+            e.planners[v].name = variants[v].label;
+            e.planners[v].common = variantParams[v];
+            e.planners[v].common["steer mode"] = toString(variants[v].mode);
+            e.planners[v].progressProperties = {"time REAL", "best cost REAL"};
+        }
+        std::vector<std::vector<std::pair<unsigned int, RunOutcome>>> outcomes(variants.size());
+
+        // Children, at most opt.jobs at once.
+        struct Child
+        {
+            pid_t pid;
+            int fd;
+            Job job;
+            std::string text;
+            std::chrono::steady_clock::time_point started;
+        };
+        std::vector<Child> running;
+        std::size_t next = 0, finished = 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        auto reap = [&](Child &c, bool killed) {
+            int status = 0;
+            waitpid(c.pid, &status, 0);
+            RunOutcome r = parseOutcome(c.text);
+            const std::string &label = variants[c.job.variant].label;
+            r.props["seed INTEGER"] = std::to_string(runSeed(pb.seed, label, c.job.run));
+            if (!r.ok)
+            {
+                // Crashed, killed, or out of memory: recorded, the benchmark goes on.
+                r.props["status ENUM"] = std::to_string(static_cast<int>(ob::PlannerStatus::CRASH));
+                r.props["solved BOOLEAN"] = "0";
+                r.props["time REAL"] = fmt(pb.timeLimit);
+                r.props["crashed BOOLEAN"] = "1";
+                result.warnings.push_back(label + " run " + std::to_string(c.job.run) +
+                                          (killed ? " exceeded its time limit and was stopped"
+                                                  : (WIFSIGNALED(status) ? std::string(" died of signal ") +
+                                                                               strsignal(WTERMSIG(status))
+                                                                         : " failed (memory limit?)")));
+            }
+            else
+                r.props["crashed BOOLEAN"] = "0";
+            outcomes[c.job.variant].emplace_back(c.job.run, std::move(r));
+            ++finished;
+            if (opt.progress)
+            {
+                const int width = 40;
+                const int filled = static_cast<int>(width * finished / std::max<std::size_t>(1, jobs.size()));
+                std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << finished
+                          << "/" << jobs.size() << std::flush;
+            }
+            else if (!opt.quiet)
+                std::cerr << "run " << finished << "/" << jobs.size() << " " << label << " #" << c.job.run << "\n";
+        };
+        while (next < jobs.size() || !running.empty())
+        {
+            while (next < jobs.size() && running.size() < std::max(1u, opt.jobs))
+            {
+                const Job job = jobs[next++];
+                int fds[2];
+                if (pipe(fds) != 0)
+                    throw std::runtime_error("pipe failed");
+                std::cout.flush();
+                std::cerr.flush();
+                const pid_t pid = fork();
+                if (pid < 0)
+                    throw std::runtime_error("fork failed");
+                if (pid == 0)
+                {
+                    close(fds[0]);
+                    try
+                    {
+                        childRun(pb, variants[job.variant], variantParams[job.variant],
+                                 runSeed(pb.seed, variants[job.variant].label, job.run), fds[1]);
+                    }
+                    catch (...)
+                    {
+                        _exit(3);
+                    }
+                    close(fds[1]);
+                    _exit(0);
+                }
+                close(fds[1]);
+                running.push_back({pid, fds[0], job, "", std::chrono::steady_clock::now()});
+            }
+            // Read whatever is available; stop children far past their time limit.
+            for (std::size_t i = 0; i < running.size();)
+            {
+                Child &c = running[i];
+                char buf[65536];
+                fd_set set;
+                FD_ZERO(&set);
+                FD_SET(c.fd, &set);
+                timeval tv{0, 20000};
+                bool closed = false, killed = false;
+                if (select(c.fd + 1, &set, nullptr, nullptr, &tv) > 0)
+                {
+                    const ssize_t n = read(c.fd, buf, sizeof buf);
+                    if (n > 0)
+                        c.text.append(buf, static_cast<std::size_t>(n));
+                    else
+                        closed = true;
+                }
+                const double age = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
+                if (!closed && age > 2.0 * pb.timeLimit + 30.0)
+                {
+                    kill(c.pid, SIGKILL);
+                    closed = killed = true;
+                }
+                if (closed)
+                {
+                    close(c.fd);
+                    reap(c, killed);
+                    running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+                }
+                else
+                    ++i;
+            }
+        }
+        if (opt.progress)
+            std::cerr << "\n";
+        e.totalTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+        // Into the log, runs in run order; the best solved path of each planner for the report.
+        for (std::size_t v = 0; v < variants.size(); ++v)
+        {
+            auto &list = outcomes[v];
+            std::sort(list.begin(), list.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+            PlannerRecord &rec = e.planners[v];
+            RunPath best;
+            best.planner = variants[v].label;
+            best.length = INFINITY;
+            for (auto &[run, r] : list)
+            {
+                rec.runs.push_back(r.props);
+                rec.progress.push_back(r.progress);
+                const bool solved = r.props["solved BOOLEAN"] == "1";
+                const double len = r.props.count("path length REAL") ? std::atof(r.props["path length REAL"].c_str()) : INFINITY;
+                if (solved && len < best.length)
+                {
+                    best.run = run;
+                    best.solved = true;
+                    best.length = len;
+                    best.poses = r.poses;
+                }
+            }
+            if (best.solved)
+                result.paths.push_back(best);
+        }
+        return result;
+    }
+}  // namespace kinosteer::harness

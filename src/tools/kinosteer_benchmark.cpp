@@ -1,0 +1,131 @@
+// kinosteer_benchmark CONFIG.cfg [options]: runs an OMPL.app-style benchmark config in both
+// connection modes and writes an OMPL benchmark log (for ompl_benchmark_statistics and
+// Planner Arena) plus a planner quality report.
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "kinosteer/harness/BenchmarkRunner.h"
+#include "kinosteer/harness/Report.h"
+
+using namespace kinosteer::harness;
+
+namespace
+{
+    const char *kUsage =
+        "usage: kinosteer_benchmark CONFIG.cfg [--output DIR] [--resource-path DIRS] [--plugin-path DIRS]\n"
+        "                           [--run-count N] [--time-limit S] [--seed N] [--shard K/N] [--jobs J] [--quiet]\n"
+        "Runs every [planner] of CONFIG in the sampled and analytical connection modes and writes\n"
+        "DIR/<name>.log (OMPL benchmark log), DIR/report.html and DIR/summary.json.\n";
+
+    [[noreturn]] void usage(const std::string &msg)
+    {
+        std::cerr << "kinosteer_benchmark: " << msg << "\n\n" << kUsage;
+        std::exit(2);
+    }
+
+    long number(const std::string &opt, const std::string &v)
+    {
+        char *end = nullptr;
+        const long n = std::strtol(v.c_str(), &end, 10);
+        if (v.empty() || *end != '\0' || n < 0)
+            usage(opt + " needs a whole number >= 0, got '" + v + "'");
+        return n;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string config, output;
+    BenchmarkOptions opt;
+    opt.progress = isatty(STDERR_FILENO) != 0;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc)
+                usage(a + " needs a value");
+            return argv[++i];
+        };
+        if (a == "--help" || a == "-h")
+        {
+            std::cout << kUsage;
+            return 0;
+        }
+        else if (a == "--output")
+            output = value();
+        else if (a == "--resource-path")
+            opt.resourcePath = value();
+        else if (a == "--plugin-path")
+            opt.pluginPath = value();
+        else if (a == "--run-count")
+            opt.runCount = number(a, value());
+        else if (a == "--seed")
+            opt.seed = number(a, value());
+        else if (a == "--jobs")
+            opt.jobs = static_cast<unsigned int>(std::max(1L, number(a, value())));
+        else if (a == "--quiet")
+        {
+            opt.quiet = true;
+            opt.progress = false;
+        }
+        else if (a == "--time-limit")
+        {
+            const std::string v = value();
+            char *end = nullptr;
+            opt.timeLimit = std::strtod(v.c_str(), &end);
+            if (v.empty() || *end != '\0' || !(opt.timeLimit > 0))
+                usage("--time-limit needs a number > 0, got '" + v + "'");
+        }
+        else if (a == "--shard")
+        {
+            const std::string v = value();
+            const auto slash = v.find('/');
+            if (slash == std::string::npos)
+                usage("--shard needs K/N, got '" + v + "'");
+            opt.shardIndex = static_cast<unsigned int>(number(a, v.substr(0, slash)));
+            opt.shardCount = static_cast<unsigned int>(number(a, v.substr(slash + 1)));
+            if (opt.shardCount == 0 || opt.shardIndex >= opt.shardCount)
+                usage("--shard K/N needs 0 <= K < N, got '" + v + "'");
+        }
+        else if (!a.empty() && a[0] == '-')
+            usage("unknown option " + a);
+        else if (config.empty())
+            config = a;
+        else
+            usage("more than one config given");
+    }
+    if (config.empty())
+        usage("no config file given");
+    try
+    {
+        const IniConfig cfg = IniConfig::load(config);
+        const std::string name = cfg.string("problem", "name", "kinosteer");
+        if (output.empty())
+            output = cfg.string("benchmark", "output", name + "-results");
+        BenchmarkResult result = runBenchmark(cfg, opt);
+        for (const auto &w : result.warnings)
+            std::cerr << "kinosteer_benchmark: warning: " << w << "\n";
+        if (mkdir(output.c_str(), 0755) != 0 && errno != EEXIST)
+            throw std::runtime_error("cannot create output directory " + output + ": " + std::strerror(errno));
+        std::string suffix = opt.shardCount > 1 ? ".shard" + std::to_string(opt.shardIndex) + "of" +
+                                                      std::to_string(opt.shardCount)
+                                                : "";
+        const std::string log = output + "/" + name + suffix + ".log";
+        writeLogFile(log, result.experiment);
+        const std::string report = writeReport(output, cfg, result);
+        std::cout << "log:     " << log << "\nreport:  " << report << "\nsummary: " << output << "/summary.json\n";
+        return 0;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "kinosteer_benchmark: error: " << e.what() << "\n";
+        return 1;
+    }
+}

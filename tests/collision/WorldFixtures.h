@@ -1,0 +1,113 @@
+#pragma once
+/// @file WorldFixtures.h
+/// Seeded random cluttered worlds kept twice: as a kinosteer World and as the exact
+/// reference shapes of Reference2d.h, with the reference validity and signed clearance.
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "Reference2d.h"
+#include "kinosteer/collision/Footprint.h"
+#include "kinosteer/collision/World.h"
+#include "kinosteer/core/Angle.h"
+
+namespace kinosteer::test
+{
+    struct RefWorld
+    {
+        collision::World world;
+        std::vector<ref::Rect> rects;
+        std::vector<ref::Disc> discs;
+        collision::Bounds2 bounds;
+        // bounding circles for culling
+        std::vector<ref::P> centres;
+        std::vector<double> radii;
+        std::vector<bool> isDisc;
+        std::vector<std::size_t> index;
+    };
+
+    /// @p nRects rectangles (half of them axis-aligned: the case libccd gets wrong) and
+    /// @p nDiscs discs in [−half, half]².
+    inline RefWorld randomWorld(std::mt19937_64 &rng, int nRects, int nDiscs, double half)
+    {
+        RefWorld w;
+        w.bounds = {-half, -half, half, half};
+        w.world.setBounds(w.bounds);
+        std::uniform_real_distribution<double> pos(-half, half), ext(0.2, 2.5), ang(-kPi, kPi), rad(0.15, 1.5);
+        for (int i = 0; i < nRects; ++i)
+        {
+            ref::Rect r{pos(rng), pos(rng), 0.5 * ext(rng), 0.5 * ext(rng), i % 2 == 0 ? 0.0 : ang(rng)};
+            w.world.addBox(r.cx, r.cy, 2 * r.hl, 2 * r.hw, r.yaw);
+            w.rects.push_back(r);
+            w.centres.push_back({r.cx, r.cy});
+            w.radii.push_back(std::hypot(r.hl, r.hw));
+            w.isDisc.push_back(false);
+            w.index.push_back(w.rects.size() - 1);
+        }
+        for (int i = 0; i < nDiscs; ++i)
+        {
+            ref::Disc d{pos(rng), pos(rng), rad(rng)};
+            w.world.addCircle(d.cx, d.cy, d.r);
+            w.discs.push_back(d);
+            w.centres.push_back({d.cx, d.cy});
+            w.radii.push_back(d.r);
+            w.isDisc.push_back(true);
+            w.index.push_back(w.discs.size() - 1);
+        }
+        return w;
+    }
+
+    /// The footprint's parts placed at @p pose, as reference polygons.
+    inline std::vector<std::vector<ref::P>> placed(const collision::Footprint &f, const Pose2 &pose)
+    {
+        std::vector<std::vector<ref::P>> out;
+        const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+        for (const auto &part : f.parts())
+        {
+            std::vector<ref::P> poly;
+            for (const auto &v : part.vertices)
+                poly.push_back({pose.x + c * v.x - s * v.y, pose.y + s * v.x + c * v.y});
+            out.push_back(poly);
+        }
+        return out;
+    }
+
+    /// Exact signed clearance of the footprint at @p pose: min of the bounds margin (over
+    /// the vertices and the reference point) and the signed distance to every obstacle.
+    /// Obstacles farther than @p cull from the footprint's bounding circle are skipped (their
+    /// distance is larger than cull).
+    inline double refClearance(const RefWorld &w, const collision::Footprint &f, const Pose2 &pose,
+                               double cull = std::numeric_limits<double>::infinity())
+    {
+        double best = std::numeric_limits<double>::infinity();
+        const auto parts = placed(f, pose);
+        for (const auto &poly : parts)
+            for (const auto &p : poly)
+                best = std::min({best, p.x - w.bounds.xmin, w.bounds.xmax - p.x, p.y - w.bounds.ymin,
+                                 w.bounds.ymax - p.y});
+        best = std::min({best, pose.x - w.bounds.xmin, w.bounds.xmax - pose.x, pose.y - w.bounds.ymin,
+                         w.bounds.ymax - pose.y});
+        const double r = f.radius();
+        for (std::size_t i = 0; i < w.centres.size(); ++i)
+        {
+            const double gap = std::hypot(w.centres[i].x - pose.x, w.centres[i].y - pose.y) - r - w.radii[i];
+            if (gap > cull || gap > best)
+                continue;
+            for (const auto &poly : parts)
+            {
+                const double d = w.isDisc[i] ? ref::discSigned(poly, w.discs[w.index[i]])
+                                             : ref::polySigned(poly, w.rects[w.index[i]].corners());
+                best = std::min(best, d);
+            }
+        }
+        return best;
+    }
+
+    /// Exact validity: inside the bounds and no overlap (signed clearance > 0).
+    inline bool refValid(const RefWorld &w, const collision::Footprint &f, const Pose2 &pose)
+    {
+        return refClearance(w, f, pose, 0.0) > 0.0;
+    }
+}  // namespace kinosteer::test
