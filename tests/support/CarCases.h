@@ -110,22 +110,29 @@ namespace kinosteer::test
         return out;
     }
 
+    /// Calls @p solve on two OMPL states holding @p a and @p b (allocated from @p space).
+    template <class Space, class Solve>
+    auto withOmplStates(const Space &space, const Pose2 &a, const Pose2 &b, Solve solve)
+    {
+        ompl::base::State *s1 = space.allocState();
+        ompl::base::State *s2 = space.allocState();
+        for (auto [s, p] : {std::pair<ompl::base::State *, const Pose2 *>{s1, &a}, {s2, &b}})
+        {
+            auto *se2 = s->template as<ompl::base::SE2StateSpace::StateType>();
+            se2->setXY(p->x, p->y);
+            se2->setYaw(p->theta);
+        }
+        const auto result = solve(s1, s2);
+        space.freeState(s1);
+        space.freeState(s2);
+        return result;
+    }
+
     /// OMPL's Dubins path between two poses, as a CarPath (for its length and its end).
     inline CarPath omplDubinsPath(const ompl::base::DubinsStateSpace &space, const Pose2 &a, const Pose2 &b,
                                   double rho)
     {
-        ompl::base::State *s1 = space.allocState();
-        ompl::base::State *s2 = space.allocState();
-        auto set = [](ompl::base::State *s, const Pose2 &p) {
-            auto *se2 = s->as<ompl::base::SE2StateSpace::StateType>();
-            se2->setXY(p.x, p.y);
-            se2->setYaw(p.theta);
-        };
-        set(s1, a);
-        set(s2, b);
-        const auto dp = space.dubins(s1, s2);
-        space.freeState(s1);
-        space.freeState(s2);
+        const auto dp = withOmplStates(space, a, b, [&](auto *s1, auto *s2) { return space.dubins(s1, s2); });
         CarPath p;
         p.radius = rho;
         p.count = 3;
@@ -145,18 +152,7 @@ namespace kinosteer::test
     inline CarPath omplReedsSheppPath(const ompl::base::ReedsSheppStateSpace &space, const Pose2 &a,
                                       const Pose2 &b, double rho)
     {
-        ompl::base::State *s1 = space.allocState();
-        ompl::base::State *s2 = space.allocState();
-        auto set = [](ompl::base::State *s, const Pose2 &p) {
-            auto *se2 = s->as<ompl::base::SE2StateSpace::StateType>();
-            se2->setXY(p.x, p.y);
-            se2->setYaw(p.theta);
-        };
-        set(s1, a);
-        set(s2, b);
-        const auto rp = space.reedsShepp(s1, s2);
-        space.freeState(s1);
-        space.freeState(s2);
+        const auto rp = withOmplStates(space, a, b, [&](auto *s1, auto *s2) { return space.reedsShepp(s1, s2); });
         CarPath p;
         p.radius = rho;
         for (int i = 0; i < 5; ++i)
