@@ -52,24 +52,8 @@ namespace kinosteer::plugins
         s.controlStateSpace = space;
         s.controlSpace = std::make_shared<CarControlSpace>(space, speed, 1.0 / rho, reverse);
         s.propagator = [prop](ompl::control::SpaceInformation *si, bool steer) -> ompl::control::StatePropagatorPtr {
-            auto p = prop(si);
-            if (steer)
-                return p;
-            // Sampled mode: the same closed-form propagation, without steering.
-            struct NoSteer : ompl::control::StatePropagator
-            {
-                NoSteer(ompl::control::SpaceInformation *si, std::shared_ptr<Propagator> inner)
-                  : StatePropagator(si), inner_(std::move(inner))
-                {
-                }
-                void propagate(const ompl::base::State *s, const ompl::control::Control *c, double d,
-                               ompl::base::State *r) const override
-                {
-                    inner_->propagate(s, c, d, r);
-                }
-                std::shared_ptr<Propagator> inner_;
-            };
-            return std::make_shared<NoSteer>(si, p);
+            ompl::control::StatePropagatorPtr p = prop(si);
+            return steer ? p : plugin::withoutSteering(si, p);
         };
         s.propagationStep = positiveKey(keys, "propagation_step", 0.1);
         s.minControlSteps = static_cast<unsigned int>(positiveKey(keys, "min_control_steps", 1));

@@ -23,7 +23,7 @@ namespace kinosteer::plugins
             return carSetup<DubinsStateSpace, DubinsPropagator>(
                 keys, bounds, space, false, [rho](ompl::control::SpaceInformation *si) {
                     return std::make_shared<DubinsPropagator>(
-                        ompl::control::SpaceInformationPtr(si, [](ompl::control::SpaceInformation *) {}), rho);
+                        plugin::borrow(si), rho);
                 });
         }
     };

@@ -36,7 +36,7 @@ namespace kinosteer::plugins
             return carSetup<ReedsSheppStateSpace, ReedsSheppPropagator>(
                 keys, bounds, space, true, [rho, cost](ompl::control::SpaceInformation *si) {
                     return std::make_shared<ReedsSheppPropagator>(
-                        ompl::control::SpaceInformationPtr(si, [](ompl::control::SpaceInformation *) {}), rho, cost);
+                        plugin::borrow(si), rho, cost);
                 });
         }
     };

@@ -12,9 +12,9 @@ namespace kinosteer
         if (!steerPiece(from, to, result, exact) || !(exact > 0.0) || !std::isfinite(exact))
             return false;
         const double step = si_->getPropagationStepSize();
-        // Round up, so a re-timed control never needs to move faster than its bound. The
-        // 1e-9 slack keeps a duration that is a whole number of steps from gaining one.
-        const double steps = std::max(1.0, std::ceil(exact / step - 1e-9));
+        // Round up, so a re-timed control never moves faster than its bound (a duration that
+        // is a whole number of steps up to rounding may gain a step: it is then slower).
+        const double steps = std::max(1.0, std::ceil(exact / step));
         const double rounded = steps * step;
         if (retime(result, exact, rounded))
             duration = rounded;

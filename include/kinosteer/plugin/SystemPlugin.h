@@ -82,6 +82,34 @@ namespace kinosteer::plugin
         bool symmetric{true};
     };
 
+    /// The same propagation without steering: what the sampled connection mode plans with.
+    inline ompl::control::StatePropagatorPtr withoutSteering(ompl::control::SpaceInformation *si,
+                                                            ompl::control::StatePropagatorPtr inner)
+    {
+        struct NoSteer : ompl::control::StatePropagator
+        {
+            NoSteer(ompl::control::SpaceInformation *si, ompl::control::StatePropagatorPtr p)
+              : StatePropagator(si), inner(std::move(p))
+            {
+            }
+            void propagate(const ompl::base::State *s, const ompl::control::Control *c, double d,
+                           ompl::base::State *r) const override
+            {
+                inner->propagate(s, c, d, r);
+            }
+            bool canPropagateBackward() const override { return inner->canPropagateBackward(); }
+            ompl::control::StatePropagatorPtr inner;
+        };
+        return std::make_shared<NoSteer>(si, std::move(inner));
+    }
+
+    /// A non-owning SpaceInformationPtr for propagators built inside SystemSetup::propagator
+    /// (the harness owns the space information and outlives them).
+    inline ompl::control::SpaceInformationPtr borrow(ompl::control::SpaceInformation *si)
+    {
+        return ompl::control::SpaceInformationPtr(si, [](ompl::control::SpaceInformation *) {});
+    }
+
     /// One system.
     class System
     {

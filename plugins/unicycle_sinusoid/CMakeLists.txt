@@ -1,0 +1,2 @@
+kinosteer_add_plugin(unicycle_sinusoid SOURCES UnicycleSinusoidPlugin.cpp OUTPUT_DIRECTORY ${KINOSTEER_BUILD_PLUGIN_DIR})
+install(TARGETS kinosteer_system_unicycle_sinusoid LIBRARY DESTINATION ${KINOSTEER_INSTALL_PLUGIN_DIR})

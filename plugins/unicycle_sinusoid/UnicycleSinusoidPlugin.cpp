@@ -1,0 +1,69 @@
+// The `unicycle_sinusoid` system: a unicycle with bounded (v, ω), connected analytically
+// by Murray–Sastry sinusoidal steering in chained form.
+
+#include "kinosteer/collision/ContinuousMotionValidator.h"
+#include "kinosteer/ompl/SteeringMotionValidator.h"
+#include "kinosteer/plugin/SystemPlugin.h"
+#include "kinosteer/unicycle/UnicycleControlSpace.h"
+#include "kinosteer/unicycle/UnicycleSinusoidPropagator.h"
+#include "kinosteer/unicycle/UnicycleSinusoidStateSpace.h"
+
+namespace kinosteer::plugins
+{
+    class UnicycleSinusoidSystem : public plugin::System
+    {
+    public:
+        std::string name() const override { return "unicycle_sinusoid"; }
+        std::string description() const override
+        {
+            return "unicycle |v| <= v_max, |w| <= omega_max; Murray-Sastry sinusoidal steering connects states";
+        }
+        std::vector<plugin::KeyDoc> keys() const override
+        {
+            return {{"v_max", "forward speed bound, m/s (default 1)"},
+                    {"omega_max", "turn rate bound, rad/s (default 1)"},
+                    {"propagation_step", "control propagation step in seconds (default 0.1)"},
+                    {"min_control_steps", "minimum control duration in steps (default 1)"},
+                    {"max_control_steps", "maximum control duration in steps (default 50)"}};
+        }
+        plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
+        {
+            auto positive = [&](const char *k, double fallback) {
+                const double v = keys.number(k, fallback);
+                if (!(v > 0.0))
+                    keys.fail(k, "must be > 0, got " + std::to_string(v));
+                return v;
+            };
+            const double vMax = positive("v_max", 1.0), omegaMax = positive("omega_max", 1.0);
+            auto space = std::make_shared<UnicycleSinusoidStateSpace>(vMax, omegaMax);
+            space->setBounds(bounds);
+            plugin::SystemSetup s;
+            s.steeringSpace = space;
+            s.steeringValidator = [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::MotionValidatorPtr {
+                return std::make_shared<SteeringMotionValidator<UnicycleSinusoidStateSpace>>(si);
+            };
+            // The maneuver is parameterized by its fraction f ∈ [0, 1]: over a maneuver of
+            // duration T the reference point moves at most v_max·T and turns at most ω_max·T per unit f.
+            const UnicycleSinusoidStateSpace *raw = space.get();
+            s.traversal = collision::steeringTraversalFactory(raw, [raw, vMax, omegaMax](const auto &path) {
+                const double t = raw->steering().cost(path);
+                return std::pair<double, double>(vMax * t, omegaMax * t);
+            });
+            s.controlStateSpace = space;
+            s.controlSpace = std::make_shared<UnicycleControlSpace>(space);
+            s.propagator = [](ompl::control::SpaceInformation *si, bool steer) -> ompl::control::StatePropagatorPtr {
+                ompl::control::StatePropagatorPtr p = std::make_shared<UnicycleSinusoidPropagator>(plugin::borrow(si));
+                return steer ? p : plugin::withoutSteering(si, p);
+            };
+            s.propagationStep = positive("propagation_step", 0.1);
+            s.minControlSteps = static_cast<unsigned int>(positive("min_control_steps", 1));
+            s.maxControlSteps = static_cast<unsigned int>(positive("max_control_steps", 50));
+            s.pose = [](const ompl::base::State *st) { return poseOf(st); };
+            s.setPose = [](ompl::base::State *st, const Pose2 &p) { kinosteer::setPose(st, p); };
+            s.symmetric = false;
+            return s;
+        }
+    };
+}  // namespace kinosteer::plugins
+
+KINOSTEER_SYSTEM_PLUGIN(kinosteer::plugins::UnicycleSinusoidSystem)
