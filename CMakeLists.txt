@@ -21,6 +21,8 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
+# Installed tools and plugins find libkinosteer relative to themselves, wherever the prefix is.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(CMakePackageConfigHelpers)
 include(KinosteerDependencies)   # OMPL, Eigen, Boost (also used by the installed package)
 

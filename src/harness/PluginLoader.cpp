@@ -3,6 +3,8 @@
 
 #include <boost/dll/shared_library.hpp>
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -23,6 +25,16 @@ namespace kinosteer::harness
                     out.push_back(item);
         }
 
+        /// <dir of libkinosteer>/kinosteer/plugins: where `cmake --install` puts the plugins,
+        /// wherever the prefix is (found at run time, so a relocated install still works).
+        std::string installedPluginDir()
+        {
+            Dl_info info{};
+            if (dladdr(reinterpret_cast<void *>(&installedPluginDir), &info) == 0 || !info.dli_fname)
+                return KINOSTEER_INSTALL_PLUGIN_DIR;
+            return (std::filesystem::path(info.dli_fname).parent_path() / "kinosteer" / "plugins").string();
+        }
+
         const char *kPrefix = "kinosteer_system_";
         const char *kSuffix = ".so";
     }  // namespace
@@ -33,7 +45,9 @@ namespace kinosteer::harness
         if (const char *env = std::getenv("KINOSTEER_PLUGIN_PATH"))
             splitInto(env, dirs_);
         dirs_.push_back(KINOSTEER_BUILD_PLUGIN_DIR);
-        dirs_.push_back(KINOSTEER_INSTALL_PLUGIN_DIR);
+        dirs_.push_back(installedPluginDir());
+        if (dirs_.back() != KINOSTEER_INSTALL_PLUGIN_DIR)
+            dirs_.push_back(KINOSTEER_INSTALL_PLUGIN_DIR);
     }
 
     std::shared_ptr<LoadedSystem> PluginLoader::load(const std::string &name) const

@@ -4,3 +4,5 @@ project(kinosteer_consumer LANGUAGES CXX)
 find_package(kinosteer 0.1 CONFIG REQUIRED)
 add_executable(kinosteer_consumer main.cpp)
 target_link_libraries(kinosteer_consumer PRIVATE kinosteer::kinosteer)
+# A system plugin built outside the project with the installed kinosteer_add_plugin().
+kinosteer_add_plugin(external_car SOURCES ExternalPlugin.cpp)
