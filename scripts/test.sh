@@ -18,8 +18,8 @@ if [ "${KINOSTEER_SKIP_SANITIZE:-0}" != "1" ]; then
   cmake -S "$root" -B "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINOSTEER_SANITIZE=ON \
         -DKINOSTEER_BUILD_BENCHMARKS=OFF
   cmake --build "$root/build-sanitize" -j "$jobs"
-  # tests/lsan.supp lists leaks inside OMPL itself (matched on full stacks, hence the slow
-  # unwinder); Kinosteer's own code has none suppressed.
-  (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1:fast_unwind_on_malloc=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-     LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" ctest --output-on-failure -j "$jobs")
+  # Leaks inside OMPL itself are suppressed by the test programs that trigger them
+  # (__lsan_default_suppressions); Kinosteer's own code has none suppressed.
+  (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+     ctest --output-on-failure -j "$jobs")
 fi

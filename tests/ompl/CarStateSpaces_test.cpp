@@ -38,6 +38,13 @@ namespace oc = ompl::control;
 namespace og = ompl::geometric;
 using namespace kinosteer;
 
+/// OMPL 1.5.2's geometric::SST::monteCarloProp leaks the states it discards (OMPL's bug, not
+/// Kinosteer's). In -DKINOSTEER_SANITIZE=ON builds these hooks make LeakSanitizer ignore
+/// exactly that leak; Debian's libompl has no frame pointers, so allocation stacks are
+/// unwound the slow way to reach the monteCarloProp frame (this program only).
+extern "C" const char *__lsan_default_suppressions() { return "leak:ompl::geometric::SST::monteCarloProp\n"; }
+extern "C" const char *__asan_default_options() { return "fast_unwind_on_malloc=0"; }
+
 namespace
 {
     ob::RealVectorBounds box(double lo, double hi)

@@ -1,0 +1,8 @@
+kinosteer_add_test(analysis_Controllability_test SOURCES Controllability_test.cpp)
+kinosteer_add_test(analysis_Riccati_test SOURCES Riccati_test.cpp)
+kinosteer_add_test(analysis_HjbGridSolver_test SOURCES HjbGridSolver_test.cpp)
+if(TARGET kinosteer_analyze)
+  kinosteer_add_test(analysis_Cli_test SOURCES Cli_test.cpp)
+  target_compile_definitions(analysis_Cli_test PRIVATE KINOSTEER_ANALYZE="$<TARGET_FILE:kinosteer_analyze>")
+  add_dependencies(analysis_Cli_test kinosteer_analyze)
+endif()

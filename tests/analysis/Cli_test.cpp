@@ -1,0 +1,171 @@
+// Runs the built kinosteer_analyze and checks its output and exit codes.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#ifndef KINOSTEER_ANALYZE
+#error "KINOSTEER_ANALYZE must name the kinosteer_analyze executable"
+#endif
+
+namespace
+{
+    struct Result
+    {
+        int code{-1};
+        std::string out;  ///< stdout and stderr
+    };
+
+    Result run(const std::string &args)
+    {
+        const std::string cmd = std::string("'") + KINOSTEER_ANALYZE + "' " + args + " 2>&1";
+        Result r;
+        FILE *p = popen(cmd.c_str(), "r");
+        if (!p)
+            return r;
+        char buf[4096];
+        std::size_t n;
+        while ((n = fread(buf, 1, sizeof buf, p)) > 0)
+            r.out.append(buf, n);
+        const int status = pclose(p);
+        r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+        return r;
+    }
+
+    /// The number after "key": in a JSON text (NaN when absent).
+    double jsonNumber(const std::string &json, const std::string &key)
+    {
+        const std::string k = "\"" + key + "\":";
+        const auto at = json.find(k);
+        if (at == std::string::npos)
+            return std::nan("");
+        return std::strtod(json.c_str() + at + k.size(), nullptr);
+    }
+
+    bool contains(const std::string &text, const std::string &part) { return text.find(part) != std::string::npos; }
+}  // namespace
+
+TEST(AnalyzeCli, ControllabilityOfTheDoubleIntegrator)
+{
+    const Result r = run("controllability --A '0 1; 0 0' --B '0; 1' --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(jsonNumber(r.out, "rank"), 2.0) << r.out;
+    EXPECT_TRUE(contains(r.out, "\"controllable\":true")) << r.out;
+    EXPECT_TRUE(contains(r.out, "\"kalman_matrix\":[[0,1],[1,0]]")) << r.out;
+    EXPECT_GT(jsonNumber(r.out, "tolerance"), 0.0);
+    const Result text = run("controllability --A '0 1; 0 0' --B '0; 1'");
+    ASSERT_EQ(text.code, 0);
+    EXPECT_TRUE(contains(text.out, "rank 2 of 2")) << text.out;
+}
+
+TEST(AnalyzeCli, ControllabilityNamesTheUncontrollableMode)
+{
+    const Result r = run("controllability --A '1 0; 0 2' --B '1; 0' --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(jsonNumber(r.out, "rank"), 1.0);
+    EXPECT_TRUE(contains(r.out, "\"controllable\":false"));
+    EXPECT_TRUE(contains(r.out, "\"uncontrollable_modes\":\"λ = 2 (left vector [0, 1])\"")) << r.out;
+}
+
+TEST(AnalyzeCli, LqrOfTheDoubleIntegrator)
+{
+    const Result r = run("lqr --A '0 1; 0 0' --B '0; 1' --Q '1 0; 0 1' --R 1 --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    // "P":[[√3,1],[1,√3]], "K":[[1,√3]]
+    const auto p = r.out.find("\"P\":[[");
+    ASSERT_NE(p, std::string::npos);
+    EXPECT_NEAR(std::strtod(r.out.c_str() + p + 6, nullptr), std::sqrt(3.0), 1e-12);
+    const auto k = r.out.find("\"K\":[[");
+    ASSERT_NE(k, std::string::npos);
+    char *end = nullptr;
+    const double k1 = std::strtod(r.out.c_str() + k + 6, &end);
+    const double k2 = std::strtod(end + 1, nullptr);
+    EXPECT_NEAR(k1, 1.0, 1e-12);
+    EXPECT_NEAR(k2, std::sqrt(3.0), 1e-12);
+    EXPECT_LE(jsonNumber(r.out, "residual"), 1e-12);
+}
+
+TEST(AnalyzeCli, LqrFailuresSayWhich)
+{
+    Result r = run("lqr --A '0 1; 0 0' --B '0; 1' --Q '1 0; 0 1' --R -1");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_TRUE(contains(r.out, "R must be positive definite")) << r.out;
+    r = run("lqr --A '1 0; 0 1' --B '1; 0' --Q '1 0; 0 1' --R 1");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_TRUE(contains(r.out, "not stabilizable")) << r.out;
+    r = run("lqr --A '0 1; 0 0' --B '0; 1' --Q '1 0 0; 0 1 0; 0 0 1' --R 1");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_TRUE(contains(r.out, "Q must be 2x2")) << r.out;
+}
+
+TEST(AnalyzeCli, MalformedMatricesShowTheOffendingText)
+{
+    Result r = run("lqr --A '0 1; 0 x' --B '0; 1' --Q '1 0; 0 1' --R 1");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.out, "--A: 'x' in row 2 is not a number (matrix '0 1; 0 x')")) << r.out;
+    EXPECT_TRUE(contains(r.out, "usage: kinosteer_analyze lqr")) << r.out;
+    r = run("controllability --A '0 1; 0' --B '0; 1'");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.out, "row 2 has 1 entries but row 1 has 2 (matrix '0 1; 0')")) << r.out;
+    r = run("controllability --A '0 1;; 0 0' --B '0; 1'");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.out, "row 2 is empty (matrix '0 1;; 0 0'")) << r.out;
+    r = run("controllability --A '' --B '0; 1'");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.out, "empty matrix")) << r.out;
+    r = run("controllability --A '0 1; 0 0' --B '0; 1; 2'");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.out, "--B must have 2 rows")) << r.out;
+}
+
+TEST(AnalyzeCli, HjbMinimumTimeWithSvg)
+{
+    const std::string svg = ::testing::TempDir() + "cli_hjb.svg";
+    const Result r = run("hjb --system double_integrator --resolution 0.125 --svg '" + svg + "' --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(jsonNumber(r.out, "nodes_per_axis"), 33.0);
+    EXPECT_TRUE(contains(r.out, "\"converged\":true"));
+    // 33² nodes: mean error 0.095 against the closed form (HjbGridSolver_test checks the trend).
+    EXPECT_LT(jsonNumber(r.out, "mean_error"), 0.1);
+    EXPECT_EQ(jsonNumber(r.out, "exact_at_start"), 2.0);
+    EXPECT_NEAR(jsonNumber(r.out, "value_at_start"), 2.0, 0.02);
+    std::ifstream in(svg);
+    std::stringstream content;
+    content << in.rdbuf();
+    EXPECT_TRUE(contains(content.str(), "<svg")) << svg;
+    EXPECT_TRUE(contains(content.str(), "<polyline"));
+    std::remove(svg.c_str());
+    const Result bad = run("hjb --system unicycle");
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_TRUE(contains(bad.out, "unknown --system 'unicycle'")) << bad.out;
+}
+
+TEST(AnalyzeCli, SteerLqrDoubleIntegrator)
+{
+    Result r = run("steer --system lqr_double_integrator --from 0,0 --to 1,0 --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_TRUE(contains(r.out, "\"cost\":"));
+    EXPECT_GT(jsonNumber(r.out, "duration"), 0.0);
+    EXPECT_LE(jsonNumber(r.out, "end_error"), 1e-3);
+    // Unsaturated here (|a| ≤ 1 is never active): the cost is e₀ᵀPe₀ = √3 up to the O(dt) hold.
+    EXPECT_NEAR(jsonNumber(r.out, "cost"), std::sqrt(3.0), 0.01 * std::sqrt(3.0));
+    r = run("steer --system lqr_double_integrator --from 0,0 --to 1,0 --mode exact --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NEAR(jsonNumber(r.out, "cost"), 8.0 / std::sqrt(6.0), 1e-9);
+    EXPECT_NEAR(jsonNumber(r.out, "duration"), std::sqrt(6.0), 1e-9);
+    EXPECT_LE(jsonNumber(r.out, "end_error"), 1e-9);
+    r = run("steer --system lqr_double_integrator --from 0,0,0,0,0,0 --to 1,-1,2,0,0,0 --json");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(jsonNumber(r.out, "axes"), 3.0);
+    EXPECT_LE(jsonNumber(r.out, "end_error"), 1e-3);
+    r = run("steer --system lqr_double_integrator --from 0,0,0 --to 1,0,0");
+    EXPECT_EQ(r.code, 2);
+    EXPECT_TRUE(contains(r.out, "2d numbers")) << r.out;
+}
