@@ -29,6 +29,11 @@ include(KinosteerDependencies)   # OMPL, Eigen, Boost (also used by the installe
 if(KINOSTEER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen stops trusting glibc's 16-byte malloc alignment under ASan and switches to its own
+  # aligned allocator; Debian's libompl (built without ASan) frees Eigen memory with free().
+  # The two meet through Eigen's inline functions and ASan reports a bad free inside OMPL.
+  # ASan's malloc is 16-byte aligned too, so keep Eigen on the plain allocator, as OMPL is.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 # ---------------------------------------------------------------- library

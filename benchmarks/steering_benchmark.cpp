@@ -127,10 +127,16 @@ namespace
         std::map<std::string, double> ns;
         void ReportRuns(const std::vector<Run> &runs) override
         {
+            // CPU time: on this shared VM wall time includes other tenants' steal.
+            // With --benchmark_repetitions the median aggregate is used.
             for (const Run &r : runs)
-                if (r.run_type == Run::RT_Iteration && r.iterations > 0)
-                    ns[r.benchmark_name()] = r.GetAdjustedRealTime() *
-                                             (r.time_unit == benchmark::kMicrosecond ? 1e3 : 1.0);
+            {
+                const bool single = r.run_type == Run::RT_Iteration && r.repetitions <= 1;
+                const bool median = r.run_type == Run::RT_Aggregate && r.aggregate_name == "median";
+                if ((single || median) && r.iterations > 0)
+                    ns[r.run_name.function_name] =
+                        r.GetAdjustedCPUTime() * (r.time_unit == benchmark::kMicrosecond ? 1e3 : 1.0);
+            }
             ConsoleReporter::ReportRuns(runs);
         }
     };
@@ -160,7 +166,7 @@ int main(int argc, char **argv)
         const std::string base(what);
         auto o = reporter.ns.find(base + "/ompl"), k = reporter.ns.find(base + "/kinosteer");
         if (o != reporter.ns.end() && k != reporter.ns.end())
-            std::printf("  %-24s OMPL %8.1f ns   Kinosteer %7.1f ns   ratio %5.1fx\n", what, o->second, k->second,
+            std::printf("  %-24s OMPL %8.1f ns   Kinosteer %7.1f ns (CPU)   ratio %5.1fx\n", what, o->second, k->second,
                         o->second / k->second);
     }
     benchmark::Shutdown();

@@ -2,12 +2,12 @@
 // connection modes and writes an OMPL benchmark log (for ompl_benchmark_statistics and
 // Planner Arena) plus a planner quality report.
 
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 
@@ -112,8 +112,10 @@ int main(int argc, char **argv)
         BenchmarkResult result = runBenchmark(cfg, opt);
         for (const auto &w : result.warnings)
             std::cerr << "kinosteer_benchmark: warning: " << w << "\n";
-        if (mkdir(output.c_str(), 0755) != 0 && errno != EEXIST)
-            throw std::runtime_error("cannot create output directory " + output + ": " + std::strerror(errno));
+        std::error_code ec;
+        std::filesystem::create_directories(output, ec);
+        if (ec)
+            throw std::runtime_error("cannot create output directory " + output + ": " + ec.message());
         std::string suffix = opt.shardCount > 1 ? ".shard" + std::to_string(opt.shardIndex) + "of" +
                                                       std::to_string(opt.shardCount)
                                                 : "";
