@@ -55,6 +55,12 @@ namespace kinosteer::plugins
             ompl::control::StatePropagatorPtr p = prop(si);
             return steer ? p : plugin::withoutSteering(si, p);
         };
+        // One propagation step under control (v, κ) is the twist (v, v·κ): an exact arc.
+        s.controlTraversal = [](const ompl::base::State *st, const ompl::control::Control *c,
+                                double duration) -> std::unique_ptr<collision::PathTraversal> {
+            const double *u = c->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+            return std::make_unique<collision::TwistTraversal>(poseOf(st), u[0], u[0] * u[1], duration);
+        };
         s.propagationStep = positiveKey(keys, "propagation_step", 0.1);
         s.minControlSteps = static_cast<unsigned int>(positiveKey(keys, "min_control_steps", 1));
         s.maxControlSteps = static_cast<unsigned int>(positiveKey(keys, "max_control_steps", 50));

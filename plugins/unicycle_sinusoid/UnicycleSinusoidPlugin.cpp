@@ -1,6 +1,8 @@
 // The `unicycle_sinusoid` system: a unicycle with bounded (v, ω), connected analytically
 // by Murray–Sastry sinusoidal steering in chained form.
 
+#include <ompl/control/SpaceInformation.h>
+
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/ompl/SteeringMotionValidator.h"
 #include "kinosteer/plugin/SystemPlugin.h"
@@ -54,6 +56,23 @@ namespace kinosteer::plugins
             s.propagator = [](ompl::control::SpaceInformation *si, bool steer) -> ompl::control::StatePropagatorPtr {
                 ompl::control::StatePropagatorPtr p = std::make_shared<UnicycleSinusoidPropagator>(plugin::borrow(si));
                 return steer ? p : plugin::withoutSteering(si, p);
+            };
+            // One propagation step: a constant (v, ω) is an exact twist; a maneuver step is the
+            // propagator's closed form over [0, duration], within the input bounds throughout
+            // (re-timed maneuvers only slow down). The propagator has no mutable state, so one
+            // instance on a private space information serves every planner thread.
+            auto stepSi = std::make_shared<ompl::control::SpaceInformation>(space, s.controlSpace);
+            auto stepPropagator = std::make_shared<UnicycleSinusoidPropagator>(stepSi);
+            s.controlTraversal = [stepSi, stepPropagator, vMax, omegaMax](
+                                     const ompl::base::State *st, const ompl::control::Control *c,
+                                     double duration) -> std::unique_ptr<collision::PathTraversal> {
+                const auto *u = c->as<UnicycleControlSpace::ControlType>();
+                const Pose2 start = poseOf(st);
+                if (!u->steered)
+                    return std::make_unique<collision::TwistTraversal>(start, u->v(), u->omega(), duration);
+                const UnicycleSinusoidPropagator *p = stepPropagator.get();
+                return std::make_unique<collision::FunctionTraversal>(
+                    duration, [p, u, start](double t) { return p->propagatePose(start, *u, t); }, vMax, omegaMax);
             };
             s.propagationStep = positive("propagation_step", 0.1);
             s.minControlSteps = static_cast<unsigned int>(positive("min_control_steps", 1));

@@ -11,6 +11,7 @@ list(APPEND KINOSTEER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/CollisionStateValidityChecker.cpp
   ${CMAKE_CURRENT_LIST_DIR}/PathTraversal.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ContinuousMotionValidator.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/ContinuousControlPropagator.cpp
   ${CMAKE_CURRENT_LIST_DIR}/CarConnector.cpp
   ${CMAKE_CURRENT_LIST_DIR}/PlanarProblem.cpp)
 

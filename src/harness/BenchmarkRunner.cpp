@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -32,6 +33,7 @@
 #include "kinosteer/Version.h"
 #include "kinosteer/collision/CollisionChecker.h"
 #include "kinosteer/collision/CollisionStateValidityChecker.h"
+#include "kinosteer/collision/ContinuousControlPropagator.h"
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/collision/PlanarProblem.h"
 #include "kinosteer/core/Angle.h"
@@ -52,17 +54,23 @@ namespace kinosteer::harness
             "goal.theta",   "volume.min.x", "volume.min.y", "volume.max.x", "volume.max.y", "goal_tolerance",
             "statespace",   "objective"};
         const std::vector<std::string> kBenchmarkKeys = {"time_limit", "mem_limit", "run_count", "output",
-                                                         "save_paths", "seed", "connections"};
+                                                         "save_paths", "seed", "connections", "motion_check"};
 
         /// The plugin's view of [problem].
         class ConfigKeys : public plugin::Keys
         {
         public:
-            explicit ConfigKeys(const IniConfig &c) : c_(c) {}
+            /// @p defaults replace the plugin's fallbacks for keys the config does not set
+            /// (OMPL.app's kinematic_car has its own turning radius and speed).
+            explicit ConfigKeys(const IniConfig &c, std::map<std::string, double> defaults = {})
+              : c_(c), defaults_(std::move(defaults))
+            {
+            }
             bool has(const std::string &k) const override { return c_.has("problem", k); }
             double number(const std::string &k, double fallback) const override
             {
-                return c_.number("problem", k, fallback);
+                const auto d = defaults_.find(k);
+                return c_.number("problem", k, d != defaults_.end() && !has(k) ? d->second : fallback);
             }
             std::string string(const std::string &k, const std::string &fallback) const override
             {
@@ -76,6 +84,7 @@ namespace kinosteer::harness
 
         private:
             const IniConfig &c_;
+            std::map<std::string, double> defaults_;
         };
 
         /// Counts validity checks (the "collision checks" of a run).
@@ -143,6 +152,7 @@ namespace kinosteer::harness
             double timeLimit{1.0}, memLimit{0.0};
             unsigned int runCount{1};
             unsigned long seed{1};
+            bool continuous{true};  ///< motion_check = continuous (else discrete)
             std::vector<ConnectionMode> modes;
             std::vector<std::pair<std::string, std::map<std::string, std::string>>> planners;  // name, params
         };
@@ -153,6 +163,7 @@ namespace kinosteer::harness
             std::map<std::string, std::string> props;
             std::vector<std::vector<std::string>> progress;
             std::vector<std::array<double, 3>> poses;
+            std::string error;  ///< what the run threw, if it did
             bool ok{false};
         };
 
@@ -167,6 +178,15 @@ namespace kinosteer::harness
                     return;
                 done += static_cast<std::size_t>(w);
             }
+        }
+
+        PlannerContext plannerContext(const Problem &pb)
+        {
+            PlannerContext ctx;
+            ctx.workspace = {pb.bounds.low[0], pb.bounds.low[1], pb.bounds.high[0], pb.bounds.high[1]};
+            ctx.pose = pb.setup.pose;
+            ctx.setPose = pb.setup.setPose;
+            return ctx;
         }
 
         /// The work of one run, in the child process.
@@ -184,12 +204,26 @@ namespace kinosteer::harness
             const plugin::SystemSetup &s = pb.setup;
             ob::SpaceInformationPtr si;
             oc::SpaceInformationPtr csi;
+            std::shared_ptr<collision::ContinuousControlPropagator> continuousSteps;
+            std::shared_ptr<collision::ContinuousMotionValidator> continuousMotions;
             if (v.geometric)
                 si = std::make_shared<ob::SpaceInformation>(s.steeringSpace);
             else
             {
                 csi = std::make_shared<oc::SpaceInformation>(s.controlStateSpace, s.controlSpace);
-                csi->setStatePropagator(s.propagator(csi.get(), v.steered));
+                oc::StatePropagatorPtr propagator = s.propagator(csi.get(), v.steered);
+                if (pb.continuous && s.controlTraversal)
+                {
+                    // Every propagation step is checked along its exact motion; a colliding
+                    // step ends in a NaN pose, which the validity checker rejects.
+                    const auto setPose = s.setPose;
+                    continuousSteps = std::make_shared<collision::ContinuousControlPropagator>(
+                        csi.get(), propagator, pb.checker, s.controlTraversal, [setPose](ob::State *st) {
+                            setPose(st, Pose2{NAN, NAN, NAN});
+                        });
+                    propagator = continuousSteps;
+                }
+                csi->setStatePropagator(propagator);
                 csi->setPropagationStepSize(s.propagationStep);
                 csi->setMinMaxControlDuration(s.minControlSteps, s.maxControlSteps);
                 si = csi;
@@ -197,9 +231,11 @@ namespace kinosteer::harness
             auto inner = std::make_shared<collision::CollisionStateValidityChecker>(si, pb.checker, s.pose);
             auto counting = std::make_shared<CountingChecker>(si, inner);
             si->setStateValidityChecker(counting);
-            if (v.geometric && s.traversal)
-                si->setMotionValidator(
-                    std::make_shared<collision::ContinuousMotionValidator>(si, pb.checker, s.traversal));
+            if (v.geometric && pb.continuous && s.traversal)
+            {
+                continuousMotions = std::make_shared<collision::ContinuousMotionValidator>(si, pb.checker, s.traversal);
+                si->setMotionValidator(continuousMotions);
+            }
             else if (v.geometric && s.steeringValidator)
                 si->setMotionValidator(s.steeringValidator(si));
             si->setup();
@@ -214,7 +250,7 @@ namespace kinosteer::harness
             pdef->setGoal(g);
             auto objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
             pdef->setOptimizationObjective(objective);
-            ob::PlannerPtr planner = v.geometric ? v.makeGeometric(si) : v.makeControl(csi);
+            ob::PlannerPtr planner = v.geometric ? v.makeGeometric(si) : v.makeControl(csi, plannerContext(pb));
             for (const auto &[k, val] : params)
                 planner->params().setParam(k, val);
             planner->setProblemDefinition(pdef);
@@ -237,7 +273,17 @@ namespace kinosteer::harness
                                          best);
                 }
             });
-            ob::PlannerStatus status = planner->solve(ob::timedPlannerTerminationCondition(pb.timeLimit));
+            ob::PlannerStatus status;
+            try
+            {
+                status = planner->solve(ob::timedPlannerTerminationCondition(pb.timeLimit));
+            }
+            catch (...)
+            {
+                done = true;
+                sampler.join();
+                throw;
+            }
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             done = true;
             sampler.join();
@@ -247,7 +293,15 @@ namespace kinosteer::harness
             sendLine(fd, "time REAL\t" + fmt(elapsed));
             sendLine(fd, "status ENUM\t" + std::to_string(static_cast<int>(ob::PlannerStatus::StatusType(status))));
             sendLine(fd, "solved BOOLEAN\t" + std::string(exact ? "1" : "0"));
-            sendLine(fd, "collision checks INTEGER\t" + std::to_string(counting->count.load()));
+            // Collision checks: state checks plus the distance queries of continuous checks.
+            const long stateChecks = counting->count.load();
+            const long queries = static_cast<long>(continuousMotions ? continuousMotions->distanceQueries() : 0) +
+                                 static_cast<long>(continuousSteps ? continuousSteps->distanceQueries() : 0);
+            sendLine(fd, "collision checks INTEGER\t" + std::to_string(stateChecks + queries));
+            sendLine(fd, "state checks INTEGER\t" + std::to_string(stateChecks));
+            sendLine(fd, "distance queries INTEGER\t" + std::to_string(queries));
+            if (continuousSteps)
+                sendLine(fd, "colliding steps INTEGER\t" + std::to_string(continuousSteps->collidingSteps()));
             sendLine(fd, "seed INTEGER\t" + std::to_string(seed));
             ob::PlannerData data(si);
             planner->getPlannerData(data);
@@ -332,6 +386,8 @@ namespace kinosteer::harness
                 }
                 else if (k == "end")
                     r.ok = true;
+                else if (k == "error")
+                    r.error = v;
                 else
                     r.props[k] = v;
             }
@@ -353,27 +409,33 @@ namespace kinosteer::harness
             Problem pb;
             if (!cfg.hasSection("problem"))
                 throw ConfigError(cfg.path() + ": missing [problem] section");
-            for (const auto &sec : {"problem", "benchmark", "planner"})
-                (void)sec;
             pb.name = cfg.string("problem", "name", "kinosteer");
-            // The system: ours, or OMPL.app's `control`.
+            // The system: ours, or what OMPL.app plans for the config: its `control` system,
+            // or the rigid body in SE(2) when there is none.
             std::string system = cfg.string("problem", "system", "");
+            std::map<std::string, double> keyDefaults;
             if (system.empty())
             {
                 const std::string control = cfg.string("problem", "control", "");
                 const IniEntry *ce = cfg.find("problem", "control");
                 if (control == "kinematic_car")
                 {
+                    // OMPL.app's kinematic car: speed |u0| <= 5 m/s, steering angle |u1| <= 30 deg,
+                    // axle distance L = 1, so the tightest turn has radius L / tan(30 deg) = sqrt(3).
                     system = "reeds_shepp";
+                    keyDefaults = {{"turningradius", std::sqrt(3.0)}, {"speed", 5.0}};
                     warnings.push_back(cfg.where(*ce) +
-                                       ": OMPL.app's kinematic_car is planned as the reeds_shepp system");
+                                       ": OMPL.app's kinematic_car is planned as the reeds_shepp system (turning "
+                                       "radius sqrt(3) m and speed 5 m/s, OMPL.app's bounds, unless the config sets "
+                                       "turningradius / speed)");
                 }
                 else if (!control.empty())
                     throw ConfigError(cfg.where(*ce) + ": control = " + control +
                                       " is an OMPL.app system Kinosteer does not support (supported: kinematic_car, or "
-                                      "system = dubins | reeds_shepp | unicycle_sinusoid | lqr_double_integrator)");
+                                      "system = se2 | dubins | reeds_shepp | unicycle_sinusoid | "
+                                      "lqr_double_integrator)");
                 else
-                    throw ConfigError(cfg.path() + ": [problem] names no system: add system = NAME (e.g. dubins)");
+                    system = "se2";
             }
             if (cfg.has("problem", "statespace") && cfg.string("problem", "statespace", "") != "SE2")
                 throw ConfigError(cfg.where(*cfg.find("problem", "statespace")) + ": statespace = " +
@@ -390,10 +452,9 @@ namespace kinosteer::harness
                 throw ConfigError((se ? cfg.where(*se) : cfg.path()) + ": " + e.what());
             }
             // Geometry through the collision module (reads start, goal, volume, world, robot).
-            std::ifstream in(cfg.path());
-            std::stringstream text;
-            text << in.rdbuf();
-            collision::PlanarProblem planar = collision::parsePlanarProblem(text.str(), cfg.path());
+            // Its files resolve OMPL.app's way: the config's folder, --resource-path, then
+            // KINOSTEER_RESOURCE_PATH.
+            collision::PlanarProblem planar = collision::readPlanarProblem(cfg.path());
             for (const auto &k : kProblemKeys)
                 if (cfg.has("problem", k))
                     cfg.use("problem", k);
@@ -415,7 +476,7 @@ namespace kinosteer::harness
             pb.bounds.setLow(1, planar.bounds->ymin);
             pb.bounds.setHigh(0, planar.bounds->xmax);
             pb.bounds.setHigh(1, planar.bounds->ymax);
-            const ConfigKeys keys(cfg);
+            const ConfigKeys keys(cfg, keyDefaults);
             pb.setup = pb.system->system().create(keys, pb.bounds);
             std::vector<std::string> known = kProblemKeys;
             for (const auto &k : pb.system->system().keys())
@@ -455,6 +516,12 @@ namespace kinosteer::harness
             pb.seed = static_cast<unsigned long>(cfg.integer("benchmark", "seed", 1));
             if (opt.seed >= 0)
                 pb.seed = static_cast<unsigned long>(opt.seed);
+            const std::string check = cfg.string("benchmark", "motion_check", "continuous");
+            if (check != "continuous" && check != "discrete")
+                throw ConfigError(cfg.where(*cfg.find("benchmark", "motion_check")) + ": motion_check = " + check +
+                                  ": use continuous (every motion and propagation step checked exactly) or "
+                                  "discrete (OMPL's sampled checks)");
+            pb.continuous = check == "continuous";
             const std::string conn = cfg.string("benchmark", "connections", "sampled,analytical");
             std::stringstream cs(conn);
             while (std::getline(cs, item, ','))
@@ -537,10 +604,16 @@ namespace kinosteer::harness
         std::vector<PlannerVariant> variants;
         std::vector<std::map<std::string, std::string>> variantParams;
         std::map<std::string, std::set<std::string>> accepted;  // planner → parameters some variant has
+        std::set<std::string> noControls;                       // control variants of a system without controls
         for (ConnectionMode m : pb.modes)
             for (const auto &[name, params] : pb.planners)
                 for (PlannerVariant &v : plannerVariants(name, m))
                 {
+                    if (!v.geometric && !pb.setup.controlSpace)
+                    {
+                        noControls.insert(v.label);
+                        continue;
+                    }
                     if (v.needsSymmetry && !pb.setup.symmetric)
                     {
                         result.warnings.push_back("refused " + v.label + ": " + name +
@@ -554,7 +627,8 @@ namespace kinosteer::harness
                         probe = v.makeGeometric(std::make_shared<ob::SpaceInformation>(pb.setup.steeringSpace));
                     else
                         probe = v.makeControl(std::make_shared<oc::SpaceInformation>(pb.setup.controlStateSpace,
-                                                                                      pb.setup.controlSpace));
+                                                                                      pb.setup.controlSpace),
+                                              plannerContext(pb));
                     std::map<std::string, std::string> mine;
                     for (const auto &[k, val] : params)
                         if (probe->params().hasParam(k))
@@ -572,8 +646,19 @@ namespace kinosteer::harness
             for (const auto &kv : params)
                 if (!accepted[name].count(kv.first))
                     throw ConfigError(cfg.path() + ": planner " + name + " has no parameter '" + kv.first + "'");
+        if (!noControls.empty())
+        {
+            std::string list;
+            for (const auto &l : noControls)
+                list += (list.empty() ? "" : ", ") + l;
+            result.warnings.push_back("system " + pb.system->system().name() +
+                                      " has no controls: skipped the control planners " + list);
+        }
         if (variants.empty())
-            throw ConfigError(cfg.path() + ": no planner runs in the requested connection modes");
+            throw ConfigError(cfg.path() + ": no planner runs in the requested connection modes" +
+                              (noControls.empty() ? std::string()
+                                                  : " (system " + pb.system->system().name() +
+                                                        " has no controls, so control planners cannot run)"));
         std::vector<Job> jobs;
         std::size_t index = 0;
         for (std::size_t v = 0; v < variants.size(); ++v)
@@ -630,10 +715,16 @@ namespace kinosteer::harness
         std::vector<Child> running;
         std::size_t next = 0, finished = 0;
         const auto t0 = std::chrono::steady_clock::now();
+        double plannerTime = 0.0, runWallTime = 0.0;  // Σ solve() time, Σ wall time of the runs
         auto reap = [&](Child &c, bool killed) {
             int status = 0;
             waitpid(c.pid, &status, 0);
             RunOutcome r = parseOutcome(c.text);
+            if (r.ok)
+            {
+                runWallTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
+                plannerTime += std::atof(r.props["time REAL"].c_str());
+            }
             const std::string &label = variants[c.job.variant].label;
             r.props["seed INTEGER"] = std::to_string(runSeed(pb.seed, label, c.job.run));
             if (!r.ok)
@@ -645,9 +736,10 @@ namespace kinosteer::harness
                 r.props["crashed BOOLEAN"] = "1";
                 result.warnings.push_back(label + " run " + std::to_string(c.job.run) +
                                           (killed ? " exceeded its time limit and was stopped"
-                                                  : (WIFSIGNALED(status) ? std::string(" died of signal ") +
-                                                                               strsignal(WTERMSIG(status))
-                                                                         : " failed (memory limit?)")));
+                                           : !r.error.empty() ? " failed: " + r.error
+                                           : (WIFSIGNALED(status) ? std::string(" died of signal ") +
+                                                                        strsignal(WTERMSIG(status))
+                                                                  : " failed (memory limit?)")));
             }
             else
                 r.props["crashed BOOLEAN"] = "0";
@@ -684,8 +776,16 @@ namespace kinosteer::harness
                         childRun(pb, variants[job.variant], variantParams[job.variant],
                                  runSeed(pb.seed, variants[job.variant].label, job.run), fds[1]);
                     }
+                    catch (const std::exception &ex)
+                    {
+                        std::string what = ex.what();
+                        std::replace(what.begin(), what.end(), '\n', ' ');
+                        sendLine(fds[1], "error\t" + what);
+                        _exit(3);
+                    }
                     catch (...)
                     {
+                        sendLine(fds[1], "error\tunknown exception");
                         _exit(3);
                     }
                     close(fds[1]);
@@ -731,6 +831,12 @@ namespace kinosteer::harness
         if (opt.progress)
             std::cerr << "\n";
         e.totalTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        // What the harness adds to the planners' own time: process start, space and planner
+        // setup, measuring and reporting the path (the wall time of a run beyond its solve()).
+        result.plannerTime = plannerTime;
+        result.runWallTime = runWallTime;
+        if (plannerTime > 0.0)
+            e.properties["harness overhead REAL"] = fmt((runWallTime - plannerTime) / plannerTime);
 
         // Into the log, runs in run order; the best solved path of each planner for the report.
         for (std::size_t v = 0; v < variants.size(); ++v)

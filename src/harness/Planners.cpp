@@ -5,6 +5,9 @@
 #include <ompl/control/planners/pdst/PDST.h>
 #include <ompl/control/planners/rrt/RRT.h>
 #include <ompl/control/planners/sst/SST.h>
+#include <ompl/control/planners/syclop/GridDecomposition.h>
+#include <ompl/control/planners/syclop/SyclopEST.h>
+#include <ompl/control/planners/syclop/SyclopRRT.h>
 #include <ompl/geometric/planners/est/EST.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/BKPIECE1.h>
@@ -35,17 +38,62 @@ namespace kinosteer::harness
         {
             return [](const ob::SpaceInformationPtr &si) { return std::make_shared<P>(si); };
         }
+        using ControlFactory = std::function<ob::PlannerPtr(const oc::SpaceInformationPtr &, const PlannerContext &)>;
+
         template <class P>
-        std::function<ob::PlannerPtr(const oc::SpaceInformationPtr &)> ctl()
+        ControlFactory ctl()
         {
-            return [](const oc::SpaceInformationPtr &si) { return std::make_shared<P>(si); };
+            return [](const oc::SpaceInformationPtr &si, const PlannerContext &) { return std::make_shared<P>(si); };
+        }
+
+        /// A grid over the workspace x, y; a full state in a cell keeps the sampled heading
+        /// (and whatever else the system's state holds beyond the pose).
+        class WorkspaceGrid : public oc::GridDecomposition
+        {
+        public:
+            WorkspaceGrid(const PlannerContext &ctx)
+              : GridDecomposition(kSyclopGridCells, 2, bounds(ctx.workspace)), ctx_(ctx)
+            {
+            }
+            void project(const ob::State *s, std::vector<double> &coord) const override
+            {
+                const Pose2 p = ctx_.pose(s);
+                coord.assign({p.x, p.y});
+            }
+            void sampleFullState(const ob::StateSamplerPtr &sampler, const std::vector<double> &coord,
+                                 ob::State *s) const override
+            {
+                sampler->sampleUniform(s);
+                const Pose2 p = ctx_.pose(s);
+                ctx_.setPose(s, Pose2{coord[0], coord[1], p.theta});
+            }
+
+        private:
+            static ob::RealVectorBounds bounds(const std::array<double, 4> &w)
+            {
+                ob::RealVectorBounds b(2);
+                b.setLow(0, w[0]);
+                b.setLow(1, w[1]);
+                b.setHigh(0, w[2]);
+                b.setHigh(1, w[3]);
+                return b;
+            }
+            PlannerContext ctx_;
+        };
+
+        template <class P>
+        ControlFactory syclop()
+        {
+            return [](const oc::SpaceInformationPtr &si, const PlannerContext &ctx) {
+                return std::make_shared<P>(si, std::make_shared<WorkspaceGrid>(ctx));
+            };
         }
 
         struct Entry
         {
             std::string omplName;
             std::function<ob::PlannerPtr(const ob::SpaceInformationPtr &)> geometric;
-            std::function<ob::PlannerPtr(const oc::SpaceInformationPtr &)> control;
+            ControlFactory control;
             bool controlSteers;  // the control planner extends through a DirectedControlSampler
             bool needsSymmetry;
         };
@@ -58,6 +106,8 @@ namespace kinosteer::harness
                 {"pdst", {"PDST", nullptr, ctl<oc::PDST>(), true, false}},
                 {"kpiece", {"KPIECE1", geo<og::KPIECE1>(), ctl<oc::KPIECE1>(), false, false}},
                 {"sst", {"SST", geo<og::SST>(), ctl<oc::SST>(), false, false}},
+                {"sycloprrt", {"SyclopRRT", nullptr, syclop<oc::SyclopRRT>(), true, false}},
+                {"syclopest", {"SyclopEST", nullptr, syclop<oc::SyclopEST>(), false, false}},
                 {"rrtstar", {"RRTstar", geo<og::RRTstar>(), nullptr, false, false}},
                 {"prmstar", {"PRMstar", geo<og::PRMstar>(), nullptr, false, true}},
                 {"bitstar", {"BITstar", geo<og::BITstar>(), nullptr, false, true}},

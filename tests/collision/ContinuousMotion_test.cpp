@@ -30,40 +30,6 @@ namespace ob = ompl::base;
 
 namespace
 {
-    /// Ground-truth resolution: 1 mm of motion of the fastest footprint point.
-    constexpr double kTruthStep = 1e-3;
-
-    struct Truth
-    {
-        bool collides{false};
-        double firstCollision{0.0};  ///< parameter of the first colliding sample
-        double minClearance{INFINITY};
-    };
-
-    /// Dense sampling: the parameter step moves no footprint point more than kTruthStep.
-    Truth denseTruth(const test::RefWorld &w, const Footprint &f, const PathTraversal &tr, bool full)
-    {
-        Truth out;
-        const double T = tr.duration();
-        double t = 0.0;
-        while (true)
-        {
-            const double c = test::refClearance(w, f, tr.pose(t), full ? INFINITY : 0.0);
-            out.minClearance = std::min(out.minClearance, c);
-            if (c <= 0.0 && !out.collides)
-            {
-                out.collides = true;
-                out.firstCollision = t;
-                if (!full)
-                    return out;
-            }
-            if (t >= T)
-                return out;
-            const double v = tr.speedBound(t).pointSpeed(f.radius());
-            t = std::min(T, t + (v > 0.0 ? kTruthStep / v : T));
-        }
-    }
-
     struct Tally
     {
         std::size_t segments{0}, colliding{0}, missed{0}, falseBeyondMargin{0}, nearMisses{0};
@@ -81,12 +47,12 @@ namespace
     {
         Both out{checkTraversal(checker, tr, kDefaultContactMargin, CheckOrder::Forward),
                  checkTraversal(checker, tr, kDefaultContactMargin, CheckOrder::Bisection)};
-        const Truth truth = denseTruth(w, checker.footprint(), tr, false);
+        const test::Truth truth = test::denseTruth(w, checker.footprint(), tr, false);
         ++tally.segments;
         tally.queries += out.forward.queries;
         tally.bisectQueries += out.bisection.queries;
         tally.colliding += truth.collides ? 1 : 0;
-        std::optional<Truth> full;
+        std::optional<test::Truth> full;
         for (const auto *r : {&out.forward, &out.bisection})
         {
             const char *order = r == &out.forward ? " (forward)" : " (bisection)";
@@ -100,8 +66,8 @@ namespace
                 // Rejected but no dense sample overlaps: allowed only within the margin, plus
                 // the distance a point moves between samples.
                 if (!full)
-                    full = denseTruth(w, checker.footprint(), tr, true);
-                const double allowed = kDefaultContactMargin + 0.5 * kTruthStep + 1e-6;
+                    full = test::denseTruth(w, checker.footprint(), tr, true);
+                const double allowed = kDefaultContactMargin + 0.5 * test::kTruthStep + 1e-6;
                 if (full->minClearance > allowed)
                 {
                     ++tally.falseBeyondMargin;
@@ -130,16 +96,6 @@ namespace
                   << static_cast<double>(t.bisectQueries) / t.segments << "\n";
     }
 
-    Pose2 randomValidPose(std::mt19937_64 &rng, const test::RefWorld &w, const Footprint &f, double half)
-    {
-        std::uniform_real_distribution<double> pos(-half, half), ang(-kPi, kPi);
-        while (true)
-        {
-            const Pose2 p{pos(rng), pos(rng), ang(rng)};
-            if (test::refValid(w, f, p))
-                return p;
-        }
-    }
 }  // namespace
 
 TEST(ContinuousMotion, RandomArcsAndStraightsAgainstDenseSampling)
@@ -156,7 +112,7 @@ TEST(ContinuousMotion, RandomArcsAndStraightsAgainstDenseSampling)
         const CollisionChecker checker(w.world, f);
         for (int k = 0; k < 500 && made < n; ++k, ++made)
         {
-            const Pose2 start = randomValidPose(rng, w, f, 11.0);
+            const Pose2 start = test::randomValidPose(rng, w, f, 11.0);
             const double u = unit(rng);
             const double rho = 0.5 + 4.5 * unit(rng);
             // a third straight, a third full-lock arcs, a third any curvature; forward or reverse
@@ -252,7 +208,7 @@ namespace
         std::uniform_real_distribution<double> off(-6.0, 6.0), ang(-kPi, kPi);
         for (std::size_t i = 0; i < n; ++i)
         {
-            const Pose2 a = randomValidPose(rng, w, f, 11.0);
+            const Pose2 a = test::randomValidPose(rng, w, f, 11.0);
             Pose2 c{std::clamp(a.x + off(rng), -11.0, 11.0), std::clamp(a.y + off(rng), -11.0, 11.0), ang(rng)};
             setPose(s1.get(), a);
             setPose(s2.get(), c);
@@ -298,7 +254,7 @@ TEST(ContinuousMotion, FunctionTraversalForOtherSteering)
     {
         const double A = 2.0 * unit(rng), om = 0.5 + 1.5 * unit(rng), T = 1.0 + 5.0 * unit(rng);
         const double dir = unit(rng) < 0.5 ? 1.0 : -1.0;
-        Pose2 s = randomValidPose(rng, w, f, 10.0);
+        Pose2 s = test::randomValidPose(rng, w, f, 10.0);
         s.theta = std::atan(dir * A * om);  // the heading the path starts with
         if (!test::refValid(w, f, s))
         {
@@ -324,7 +280,7 @@ TEST(ContinuousMotion, FunctionTraversalForOtherSteering)
     std::uniform_real_distribution<double> sym(-1.0, 1.0);
     for (std::size_t i = 0; i < n; ++i)
     {
-        const Pose2 s = randomValidPose(rng, w, f, 10.0);
+        const Pose2 s = test::randomValidPose(rng, w, f, 10.0);
         const Vec2 v0{2.0 * sym(rng), 2.0 * sym(rng)}, acc{sym(rng), sym(rng)};
         const double T = 0.5 + 3.0 * unit(rng);
         const FunctionTraversal tr(
@@ -398,7 +354,7 @@ namespace
         const std::size_t n = test::scaled(300);
         for (std::size_t i = 0; i < n; ++i)
         {
-            const Pose2 a = randomValidPose(rng, w, f, 11.0), b = randomValidPose(rng, w, f, 11.0);
+            const Pose2 a = test::randomValidPose(rng, w, f, 11.0), b = test::randomValidPose(rng, w, f, 11.0);
             ConnectStats stats;
             const auto best = connectAvoiding(steering, checker, a, b, ConnectOptions{false}, &stats);
             EXPECT_LE(stats.wordsTried, 1u);
@@ -413,7 +369,7 @@ namespace
             EXPECT_EQ(stats.wordsTried, stats.rank + 1);
             // a real connection: it ends at the goal and is free by dense sampling
             EXPECT_LT(test::poseError(endPose(a, alt->path), b, steering.turningRadius()), 1e-8);
-            EXPECT_FALSE(denseTruth(w, f, CarPathTraversal(a, alt->path), false).collides);
+            EXPECT_FALSE(test::denseTruth(w, f, CarPathTraversal(a, alt->path), false).collides);
             // it is the cheapest free word: every cheaper candidate is rejected
             Array all;
             const std::size_t count = steering.candidates(a, b, all);

@@ -10,6 +10,7 @@
 
 #include "Reference2d.h"
 #include "kinosteer/collision/Footprint.h"
+#include "kinosteer/collision/PathTraversal.h"
 #include "kinosteer/collision/World.h"
 #include "kinosteer/core/Angle.h"
 
@@ -109,5 +110,51 @@ namespace kinosteer::test
     inline bool refValid(const RefWorld &w, const collision::Footprint &f, const Pose2 &pose)
     {
         return refClearance(w, f, pose, 0.0) > 0.0;
+    }
+
+    /// Ground-truth resolution: 1 mm of motion of the fastest footprint point.
+    constexpr double kTruthStep = 1e-3;
+
+    struct Truth
+    {
+        bool collides{false};
+        double firstCollision{0.0};  ///< parameter of the first colliding sample
+        double minClearance{INFINITY};
+    };
+
+    /// Dense sampling: the parameter step moves no footprint point more than kTruthStep.
+    inline Truth denseTruth(const RefWorld &w, const collision::Footprint &f, const collision::PathTraversal &tr,
+                            bool full)
+    {
+        Truth out;
+        const double T = tr.duration();
+        double t = 0.0;
+        while (true)
+        {
+            const double c = refClearance(w, f, tr.pose(t), full ? INFINITY : 0.0);
+            out.minClearance = std::min(out.minClearance, c);
+            if (c <= 0.0 && !out.collides)
+            {
+                out.collides = true;
+                out.firstCollision = t;
+                if (!full)
+                    return out;
+            }
+            if (t >= T)
+                return out;
+            const double v = tr.speedBound(t).pointSpeed(f.radius());
+            t = std::min(T, t + (v > 0.0 ? kTruthStep / v : T));
+        }
+    }
+
+    inline Pose2 randomValidPose(std::mt19937_64 &rng, const RefWorld &w, const collision::Footprint &f, double half)
+    {
+        std::uniform_real_distribution<double> pos(-half, half), ang(-kPi, kPi);
+        while (true)
+        {
+            const Pose2 p{pos(rng), pos(rng), ang(rng)};
+            if (refValid(w, f, p))
+                return p;
+        }
     }
 }  // namespace kinosteer::test

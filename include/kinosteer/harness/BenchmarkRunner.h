@@ -54,6 +54,11 @@ namespace kinosteer::harness
         ProblemDrawing drawing;
         std::vector<RunPath> paths;  ///< the best solved path of each planner (for the report)
         std::vector<std::string> warnings;
+        /// Σ of the planners' solve() times and Σ of the wall times of the same runs (child
+        /// process start to its result read): (runWallTime − plannerTime) / plannerTime is
+        /// what the harness adds, also in the log as the experiment property
+        /// "harness overhead REAL".
+        double plannerTime{0.0}, runWallTime{0.0};
     };
 
     /// Validates @p config completely (keys, system, planners, world, start and goal) and

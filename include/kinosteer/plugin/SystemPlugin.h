@@ -32,7 +32,7 @@
 namespace kinosteer::plugin
 {
     /// Bumped whenever this header changes incompatibly; the loader refuses other versions.
-    inline constexpr int kPluginAbi = 1;
+    inline constexpr int kPluginAbi = 2;
 
     /// Typed read access to the config keys of the [problem] section for a plugin. Every
     /// key read counts as used; errors name the config file, line and key.
@@ -71,6 +71,15 @@ namespace kinosteer::plugin
         ompl::base::StateSpacePtr controlStateSpace;
         ompl::control::ControlSpacePtr controlSpace;
         std::function<ompl::control::StatePropagatorPtr(ompl::control::SpaceInformation *, bool steer)> propagator;
+        /// The exact motion of one propagation step — from a state under a control for a
+        /// duration — for the continuous collision check of sampled (and steered)
+        /// connections. Empty: only the propagated states themselves are checked. The
+        /// traversal must copy what it needs of the state (OMPL propagates in place, so the
+        /// state may be overwritten while the traversal is in use); it may refer to the
+        /// control, which outlives it.
+        std::function<std::unique_ptr<collision::PathTraversal>(const ompl::base::State *,
+                                                                const ompl::control::Control *, double)>
+            controlTraversal;
         double propagationStep{0.1};
         unsigned int minControlSteps{1};
         unsigned int maxControlSteps{50};

@@ -1,0 +1,266 @@
+// Continuous checking of propagated control segments (ContinuousControlPropagator): the
+// step that OMPL's propagateWhileValid would accept although it cuts through a thin wall is
+// rejected; random car steps through cluttered worlds agree with dense 1 mm sampling (0
+// missed collisions, 0 false ones beyond the margin); in-place and backward propagation;
+// a real control planner whose solution never cuts an obstacle; bad input.
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/planners/rrt/RRT.h>
+#include <ompl/control/SpaceInformation.h>
+
+#include <cmath>
+#include <random>
+
+#include "TestSeed.h"
+#include "WorldFixtures.h"
+#include "kinosteer/collision/CollisionStateValidityChecker.h"
+#include "kinosteer/collision/ContinuousControlPropagator.h"
+#include "kinosteer/reeds_shepp/ReedsSheppPropagator.h"
+#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+
+using namespace kinosteer;
+using namespace kinosteer::collision;
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace
+{
+    /// A Reeds–Shepp car (ρ, speed ±v) among @p world's obstacles, its propagation checked
+    /// continuously when @p continuous.
+    struct CarRig
+    {
+        std::shared_ptr<ReedsSheppStateSpace> space;
+        oc::SpaceInformationPtr si;
+        std::shared_ptr<const CollisionChecker> checker;
+        std::shared_ptr<ContinuousControlPropagator> continuous;
+
+        CarRig(const World &world, const Footprint &footprint, const Bounds2 &b, double rho, double speed,
+               bool checkSteps, double step = 0.1, unsigned int maxSteps = 10)
+        {
+            space = std::make_shared<ReedsSheppStateSpace>(rho);
+            ob::RealVectorBounds bounds(2);
+            bounds.setLow(0, b.xmin);
+            bounds.setLow(1, b.ymin);
+            bounds.setHigh(0, b.xmax);
+            bounds.setHigh(1, b.ymax);
+            space->setBounds(bounds);
+            si = std::make_shared<oc::SpaceInformation>(space,
+                                                        ReedsSheppPropagator::controlSpace(space, rho, speed));
+            checker = std::make_shared<CollisionChecker>(world, footprint, b);
+            oc::StatePropagatorPtr p = std::make_shared<ReedsSheppPropagator>(si, rho);
+            if (checkSteps)
+            {
+                continuous = std::make_shared<ContinuousControlPropagator>(
+                    si.get(), p, checker,
+                    [](const ob::State *s, const oc::Control *c, double d) -> std::unique_ptr<PathTraversal> {
+                        const double *u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+                        return std::make_unique<TwistTraversal>(poseOf(s), u[0], u[0] * u[1], d);
+                    },
+                    [](ob::State *s) { setPose(s, Pose2{NAN, NAN, NAN}); });
+                p = continuous;
+            }
+            si->setStatePropagator(p);
+            si->setPropagationStepSize(step);
+            si->setMinMaxControlDuration(1, maxSteps);
+            si->setStateValidityChecker(std::make_shared<CollisionStateValidityChecker>(si, checker));
+            si->setup();
+        }
+    };
+
+    World thinWall()
+    {
+        World w;
+        w.setBounds({-10, -10, 10, 10});
+        w.addBox(0.0, -1.0, 0.05, 16.0);  // x ∈ [−0.025, 0.025], y ∈ [−9, 7]
+        return w;
+    }
+}  // namespace
+
+TEST(ControlPropagation, StepThroughAThinWallIsRejected)
+{
+    const World w = thinWall();
+    const Footprint f = Footprint::box(0.4, 0.2);
+    for (bool checkSteps : {false, true})
+    {
+        CarRig rig(w, f, {-10, -10, 10, 10}, 1.0, 5.0, checkSteps, 0.2);  // 1 m a step: the wall is 5 cm thick
+        ob::ScopedState<> start(rig.space), end(rig.space);
+        setPose(start.get(), Pose2{-0.5, 0.0, 0.0});
+        oc::Control *c = rig.si->allocControl();
+        double *u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+        u[0] = 5.0;
+        u[1] = 0.0;
+        const unsigned int steps = rig.si->propagateWhileValid(start.get(), c, 1, end.get());
+        if (!checkSteps)
+        {
+            // OMPL's own check only sees the end state (0.5, 0), which is free.
+            EXPECT_EQ(steps, 1u);
+            EXPECT_NEAR(poseOf(end.get()).x, 0.5, 1e-12);
+        }
+        else
+        {
+            EXPECT_EQ(steps, 0u);
+            EXPECT_EQ(poseOf(end.get()).x, -0.5);  // propagateWhileValid keeps the start
+            EXPECT_EQ(rig.continuous->checkedSteps(), 1u);
+            EXPECT_EQ(rig.continuous->collidingSteps(), 1u);
+            EXPECT_GT(rig.continuous->distanceQueries(), 0u);
+        }
+        // Parallel to the wall, 0.3 m from it: valid in both.
+        setPose(start.get(), Pose2{-0.5, -5.0, kPi / 2});
+        EXPECT_EQ(rig.si->propagateWhileValid(start.get(), c, 3, end.get()), 3u);
+        rig.si->freeControl(c);
+    }
+}
+
+TEST(ControlPropagation, RandomCarStepsAgainstDenseSampling)
+{
+    std::mt19937_64 rng(test::seed(5301));
+    const std::size_t n = test::scaled(3000);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::size_t made = 0, colliding = 0, missed = 0, falseBeyond = 0, withinMargin = 0, inPlaceMismatch = 0,
+                backwardMismatch = 0;
+    for (int worldIndex = 0; made < n; ++worldIndex)
+    {
+        const test::RefWorld w = test::randomWorld(rng, 22, 12, 12.0);
+        const Footprint f = worldIndex % 2 == 0 ? Footprint::box(2.0, 1.0, 0.6) : Footprint::box(1.2, 0.6);
+        const double rho = 0.5 + 4.5 * unit(rng);
+        CarRig rig(w.world, f, w.bounds, rho, 3.0, true);
+        ob::ScopedState<> start(rig.space), end(rig.space), inPlace(rig.space), back(rig.space);
+        oc::Control *c = rig.si->allocControl();
+        double *u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+        for (int k = 0; k < 500 && made < n; ++k, ++made)
+        {
+            const Pose2 p = test::randomValidPose(rng, w, f, 11.0);
+            setPose(start.get(), p);
+            const double a = unit(rng);
+            u[0] = (unit(rng) < 0.7 ? 1.0 : -1.0) * (0.5 + 2.5 * unit(rng));
+            u[1] = a < 1.0 / 3 ? 0.0 : (a < 2.0 / 3 ? (unit(rng) < 0.5 ? 1 : -1) / rho : (2 * unit(rng) - 1) / rho);
+            const double d = 0.05 + 1.95 * unit(rng);
+            rig.si->getStatePropagator()->propagate(start.get(), c, d, end.get());
+            const bool flagged = !isFinite(poseOf(end.get()));
+            const TwistTraversal truthMotion(p, u[0], u[0] * u[1], d);
+            const test::Truth truth = test::denseTruth(w, f, truthMotion, false);
+            colliding += truth.collides;
+            if (truth.collides && !flagged)
+            {
+                ++missed;
+                ADD_FAILURE() << "step " << made << " from " << toString(p) << " u = (" << u[0] << ", " << u[1]
+                              << ") d = " << d << ": missed collision at t = " << truth.firstCollision;
+            }
+            if (flagged && !truth.collides)
+            {
+                const test::Truth full = test::denseTruth(w, f, truthMotion, true);
+                const double allowed = kDefaultContactMargin + 0.5 * test::kTruthStep + 1e-6;
+                if (full.minClearance > allowed)
+                {
+                    ++falseBeyond;
+                    ADD_FAILURE() << "step " << made << ": rejected with exact clearance " << full.minClearance;
+                }
+                else
+                    ++withinMargin;
+            }
+            // In place (state == result, as PDST propagates) gives the same answer.
+            rig.space->copyState(inPlace.get(), start.get());
+            rig.si->getStatePropagator()->propagate(inPlace.get(), c, d, inPlace.get());
+            const bool inPlaceFlagged = !isFinite(poseOf(inPlace.get()));
+            inPlaceMismatch += inPlaceFlagged != flagged;
+            if (!flagged && inPlaceFlagged == flagged)
+            {
+                EXPECT_LT(rig.space->distance(inPlace.get(), end.get()), 1e-12);
+            }
+            // Backward from the free end: the same motion, so the same answer.
+            if (!flagged)
+            {
+                rig.si->getStatePropagator()->propagate(end.get(), c, -d, back.get());
+                const bool backFlagged = !isFinite(poseOf(back.get()));
+                backwardMismatch += backFlagged;
+                if (!backFlagged)
+                {
+                    EXPECT_LT(std::hypot(poseOf(back.get()).x - p.x, poseOf(back.get()).y - p.y), 1e-9);
+                }
+            }
+        }
+        rig.si->freeControl(c);
+    }
+    std::cout << "[ steps    ] " << made << " car steps, " << colliding << " colliding, " << missed << " missed, "
+              << falseBeyond << " false beyond margin, " << withinMargin << " rejected within margin\n";
+    EXPECT_EQ(missed, 0u);
+    EXPECT_EQ(falseBeyond, 0u);
+    EXPECT_EQ(inPlaceMismatch, 0u);
+    EXPECT_EQ(backwardMismatch, 0u);
+    EXPECT_GT(colliding, n / 10) << "the worlds should be cluttered enough to test anything";
+}
+
+TEST(ControlPropagation, ControlRrtSolutionNeverCutsAWall)
+{
+    // Three thin walls with gaps; a step drives up to 1.5 m, thirty wall thicknesses.
+    test::RefWorld ref;
+    ref.bounds = {-10, -6, 10, 6};
+    ref.world.setBounds(ref.bounds);
+    for (const test::ref::Rect &r : {test::ref::Rect{-4.0, -1.5, 0.025, 4.5, 0.0}, test::ref::Rect{0.0, 1.5, 0.025, 4.5, 0.0},
+                                     test::ref::Rect{4.0, -1.5, 0.025, 4.5, 0.0}})
+    {
+        ref.world.addBox(r.cx, r.cy, 2 * r.hl, 2 * r.hw, r.yaw);
+        ref.rects.push_back(r);
+        ref.centres.push_back({r.cx, r.cy});
+        ref.radii.push_back(std::hypot(r.hl, r.hw));
+        ref.isDisc.push_back(false);
+        ref.index.push_back(ref.rects.size() - 1);
+    }
+    const World &w = ref.world;
+    const Footprint f = Footprint::box(0.6, 0.3);
+    for (int attempt = 0; attempt < 3; ++attempt)
+    {
+        CarRig rig(w, f, ref.bounds, 1.0, 3.0, true, 0.5, 10);
+        auto pdef = std::make_shared<ob::ProblemDefinition>(rig.si);
+        ob::ScopedState<> start(rig.space), goal(rig.space);
+        setPose(start.get(), Pose2{-8, 0, 0});
+        setPose(goal.get(), Pose2{8, 0, 0});
+        pdef->setStartAndGoalStates(start, goal, 1.0);
+        oc::RRT rrt(rig.si);
+        rrt.setProblemDefinition(pdef);
+        rrt.setup();
+        const ob::PlannerStatus status = rrt.solve(ob::timedPlannerTerminationCondition(20.0));
+        ASSERT_TRUE(pdef->hasSolution()) << "attempt " << attempt;
+        (void)status;
+        const oc::PathControl &path = *pdef->getSolutionPath()->as<oc::PathControl>();
+        std::size_t segments = 0;
+        for (std::size_t i = 0; i < path.getControlCount(); ++i)
+        {
+            const double *u = path.getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
+            const TwistTraversal motion(poseOf(path.getState(i)), u[0], u[0] * u[1], path.getControlDuration(i));
+            const test::Truth truth = test::denseTruth(ref, f, motion, false);
+            EXPECT_FALSE(truth.collides) << "attempt " << attempt << " segment " << i << " from "
+                                         << toString(poseOf(path.getState(i))) << " collides at t = "
+                                         << truth.firstCollision;
+            ++segments;
+        }
+        EXPECT_GT(segments, 0u);
+        EXPECT_GT(rig.continuous->collidingSteps(), 0u) << "the walls should have stopped some steps";
+    }
+}
+
+TEST(ControlPropagation, BadInput)
+{
+    const World w = thinWall();
+    CarRig rig(w, Footprint::box(0.4, 0.2), {-10, -10, 10, 10}, 1.0, 1.0, false);
+    auto inner = rig.si->getStatePropagator();
+    auto factory = [](const ob::State *, const oc::Control *, double) -> std::unique_ptr<PathTraversal> {
+        return nullptr;
+    };
+    auto invalidate = [](ob::State *) {};
+    EXPECT_THROW(ContinuousControlPropagator(rig.si.get(), nullptr, rig.checker, factory, invalidate),
+                 std::invalid_argument);
+    EXPECT_THROW(ContinuousControlPropagator(rig.si.get(), inner, nullptr, factory, invalidate), std::invalid_argument);
+    EXPECT_THROW(ContinuousControlPropagator(rig.si.get(), inner, rig.checker, nullptr, invalidate),
+                 std::invalid_argument);
+    EXPECT_THROW(ContinuousControlPropagator(rig.si.get(), inner, rig.checker, factory, invalidate, 0.0),
+                 std::invalid_argument);
+    EXPECT_THROW(ContinuousControlPropagator(rig.si.get(), inner, rig.checker, factory, invalidate, NAN),
+                 std::invalid_argument);
+}

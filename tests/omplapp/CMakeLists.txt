@@ -1,0 +1,31 @@
+# OMPL.app's shipped 2-D configs, unchanged, read in place from the shared data: each runs
+# (one short run a planner), its log goes through ompl_benchmark_statistics, and the
+# database has a run for every planner of the config; dynamic_car is refused before
+# anything runs.
+if(NOT TARGET kinosteer_benchmark)
+  return()
+endif()
+set(_omplapp "${KINOSTEER_SHARED_DATA}/omplapp")
+# name, config, expected planner configurations in the database, expected warning (or "")
+function(kinosteer_omplapp_case name cfg planners warning)
+  add_test(NAME omplapp_${name}
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DCONFIG=${_omplapp}/${cfg}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name} -DPLANNERS=${planners} "-DWARNING=${warning}"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_omplapp_config.cmake)
+  set_tests_properties(omplapp_${name} PROPERTIES LABELS "harness;omplapp" TIMEOUT 900
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+endfunction()
+# Rigid-body configs: 7 geometric planners (est rrt sbl prm kpiece bkpiece lbkpiece).
+kinosteer_omplapp_case(maze_planar Maze_planar.cfg 7 "system se2 has no controls")
+kinosteer_omplapp_case(bugtrap_planar BugTrap_planar.cfg 7 "system se2 has no controls")
+kinosteer_omplapp_case(random_polygons_planar RandomPolygons_planar.cfg 7 "system se2 has no controls")
+# Kinematic car: kpiece rrt est pdst sycloprrt syclopest sampled (6) + steered rrt est pdst
+# sycloprrt (4) + geometric rrt est kpiece (3).
+kinosteer_omplapp_case(maze_kcar Maze_kcar.cfg 13 "kinematic_car is planned as the reeds_shepp system")
+
+add_test(NAME omplapp_bugtrap_dcar_refused
+  COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@${_omplapp}/BugTrap_dcar.cfg@@--output@@${CMAKE_CURRENT_BINARY_DIR}/dcar
+    -DEXPECT_RC=1 "-DEXPECT_STDERR=BugTrap_dcar.cfg:5: control = dynamic_car is an OMPL.app system Kinosteer does not support"
+    -P ${KINOSTEER_CLI_CHECK})
+set_tests_properties(omplapp_bugtrap_dcar_refused PROPERTIES LABELS "harness;omplapp"
+  ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
