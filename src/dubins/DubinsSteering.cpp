@@ -51,20 +51,50 @@ namespace kinosteer
         /// circles coincide, and the word is taken as a single arc (end moved ≤ 2π·1e-11·ρ).
         constexpr double kTinyStraight = 1e-11;
 
+        /// A snapped word is not a path to the goal: it ends up to ~(1 + u)·ε·ρ away, and near
+        /// the Dubins distance's discontinuities its length can undercut the exact optimum by
+        /// a few ε (seen: 1.05e-9 = 2.6 ε for an LRL whose last arc was snapped by 4e-10, which
+        /// broke d(a, s) + d(s, b) = d(a, b) on a near pair). So a snapped word ranks as if it
+        /// were kSnapPenalty·ε longer: an exact word within that margin is preferred, while a
+        /// snap that saves a full loop (2π) still wins. Its reported length is unchanged.
+        constexpr double kSnapPenalty = 8.0;
+
+        /// wrapTwoPi(a, snap), adding to @p snapped the amount (2π − r, times @p weight) by
+        /// which a result r within @p snap of 2π was set to 0.
+        inline double snapArc(double a, double snap, double weight, double &snapped)
+        {
+            const double r = wrapTwoPi(a, 0.0);
+            if (r >= kTwoPi - snap)
+            {
+                snapped += weight * (kTwoPi - r);
+                return 0.0;
+            }
+            return r;
+        }
+
         /// Receives candidate words (normalized lengths t, u, v ≥ 0) and keeps the best.
         struct BestSink
         {
+            void addLength(double) {}
+            /// Only the length is wanted (distance()): LSL and RSR lengths may then come from
+            /// sign tests without their arc angles (see outerLengthBySigns).
+            static constexpr bool kLengthOnly = false;
             double best = std::numeric_limits<double>::infinity();
+            /// best plus the snap penalty of its word: what later words are compared with.
+            double rank = std::numeric_limits<double>::infinity();
             DubinsWord word{};
             double t = 0, u = 0, v = 0;
 
-            bool worth(double lowerBound) const { return lowerBound < best; }
-            void add(DubinsWord w, double t_, double u_, double v_)
+            bool worth(double lowerBound) const { return lowerBound < rank; }
+            /// @p snapped: how far (normalized, see snapArc) the word's arcs were snapped.
+            void add(DubinsWord w, double t_, double u_, double v_, double snapped = 0.0)
             {
                 const double l = t_ + u_ + v_;
-                if (l < best)
+                const double r = l + kSnapPenalty * snapped;
+                if (r < rank)
                 {
                     best = l;
+                    rank = r;
                     word = w;
                     t = t_;
                     u = u_;
@@ -73,9 +103,22 @@ namespace kinosteer
             }
         };
 
+        /// The best length only, for distance().
+        struct LengthSink : BestSink
+        {
+            static constexpr bool kLengthOnly = true;
+            void addLength(double l)
+            {
+                if (l < rank)
+                    best = rank = l;
+            }
+        };
+
         /// Collects every candidate.
         struct AllSink
         {
+            static constexpr bool kLengthOnly = false;
+            void addLength(double) {}
             struct Item
             {
                 DubinsWord word;
@@ -85,7 +128,7 @@ namespace kinosteer
             std::size_t n = 0;
 
             bool worth(double) const { return true; }
-            void add(DubinsWord w, double t, double u, double v) { items[n++] = Item{w, t, u, v}; }
+            void add(DubinsWord w, double t, double u, double v, double = 0.0) { items[n++] = Item{w, t, u, v}; }
         };
 
         /// One CSC word's geometry before any arctangent: the straight length u, its cheap
@@ -108,6 +151,31 @@ namespace kinosteer
         {
             const double w = wrapTwoPi(phi);
             return w > kTwoPi - kBoundMargin ? 0.0 : std::max(0.0, w - kBoundMargin);
+        }
+
+        /// Relative margin of the sign tests in outerLengthBySigns: outside it no angle of the
+        /// LSL/RSR word is within 1e-9 rad of a wrap boundary, so no arc is snapped (kArcSnap
+        /// = 4e-10) and the sign tests decide what the arctangent would.
+        constexpr double kSignMargin = 1e-9;
+
+        /// Length of an outer-tangent word (LSL, or RSR in its mirrored frame) without an
+        /// arctangent: t = ∠A mod 2π and v = (φ − t) mod 2π sum to W = φ mod 2π when t ≤ W
+        /// and to W + 2π otherwise. t ≤ W is decided by the half planes of A and e^{iφ} and,
+        /// within one half plane, by the sign of A × e^{iφ}. Returns a negative value when
+        /// an angle is too close to a boundary for the signs to be trusted (the caller then
+        /// computes the arcs exactly).
+        inline double outerLengthBySigns(double ax, double ay, double u, double phi, double sphi, double omc)
+        {
+            const double cphi = 1.0 - omc;
+            const double cross = ax * sphi - ay * cphi;
+            const double tol = kSignMargin * u;
+            if (u < 1e-6 || std::fabs(ay) <= tol || std::fabs(sphi) <= kSignMargin || std::fabs(cross) <= tol)
+                return -1.0;
+            const bool tUpper = ay > 0.0;    // t ∈ (0, π)
+            const bool wUpper = sphi > 0.0;  // W ∈ (0, π)
+            const bool tFirst = tUpper == wUpper ? cross > 0.0 : tUpper;
+            const double w = phi < 0.0 ? phi + kTwoPi : phi;
+            return u + (tFirst ? w : w + kTwoPi);
         }
 
         /// Evaluates the words, cheapest lower bound first, skipping those that cannot win.
@@ -156,13 +224,25 @@ namespace kinosteer
                 const CscWord &c = w[i == 0 ? first : (i == first ? 0 : i)];
                 if (!sink.worth(c.lowerBound))
                     continue;  // later words have larger bounds, but the sink may collect all
-                double t;
+                if constexpr (Sink::kLengthOnly)
+                {
+                    if (!c.inner)
+                    {
+                        const double l = outerLengthBySigns(c.cx, c.cy, c.u, c.phi, c.word == DubinsWord::LSL ? sphi : -sphi, omc);
+                        if (l >= 0.0)
+                        {
+                            sink.addLength(l);
+                            continue;
+                        }
+                    }
+                }
+                double t, snapped = 0.0;
                 if (!c.inner && c.u < kTinyStraight)
                     t = 0.0;  // coincident circles: the word is one arc
                 else
-                    t = wrapTwoPi(fastAtan2(c.cy, c.cx), kArcSnap / std::max(1.0, c.u));
-                const double v = wrapTwoPi(c.inner ? t - c.phi : c.phi - t, kArcSnap);
-                sink.add(c.word, t, c.u, v);
+                    t = snapArc(fastAtan2(c.cy, c.cx), kArcSnap / std::max(1.0, c.u), std::max(1.0, c.u), snapped);
+                const double v = snapArc(c.inner ? t - c.phi : c.phi - t, kArcSnap, 1.0, snapped);
+                sink.add(c.word, t, c.u, v, snapped);
             }
             // CCC: a middle circle touching both end circles; its arc p = π + 2δ ≥ π,
             // δ = atan2(√(4 − |A|²/4), |A|/2); t = ∠A + δ + π/2 = ∠(A·(|A|/2 + i h)) + π/2.
@@ -180,10 +260,11 @@ namespace kinosteer
                 if (!sink.worth(p))
                     continue;
                 const double re = cx * 0.5 * d - cy * h, im = cy * 0.5 * d + cx * h;
-                const double t = wrapTwoPi(fastAtan2(re, -im), 0.25 * kArcSnap);
+                double snapped = 0.0;
+                const double t = snapArc(fastAtan2(re, -im), 0.25 * kArcSnap, 4.0, snapped);
                 const double ph = k == 0 ? phi : -phi;
-                const double v = wrapTwoPi(ph - t + p, kArcSnap);
-                sink.add(k == 0 ? DubinsWord::LRL : DubinsWord::RLR, t, p, v);
+                const double v = snapArc(ph - t + p, kArcSnap, 1.0, snapped);
+                sink.add(k == 0 ? DubinsWord::LRL : DubinsWord::RLR, t, p, v, snapped);
             }
         }
 
@@ -258,7 +339,7 @@ namespace kinosteer
         const Local l = normalize(from, to, rho_);
         if (l.coincident)
             return 0.0;
-        BestSink sink;
+        LengthSink sink;
         evaluateAll(l.x, l.y, l.phi, l.sphi, l.omc, sink);
         return sink.best * rho_;
     }

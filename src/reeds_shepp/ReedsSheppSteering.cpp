@@ -109,6 +109,29 @@ namespace kinosteer
                 return static_cast<double>(l) <= best * (1.0 + kTie) + kTie;
             }
 
+            /// With the plain cost: true when add() would not take the candidate, decided on the
+            /// formula's lengths before they are mirrored, negated and reordered (the sum is
+            /// taken in the emitted order, so it is the cost add() would compute, bit for bit).
+            template <class T>
+            bool surelyNotBetter(const T *len, std::uint8_t n, bool backwards) const
+            {
+                if (!model.plain || cand.n == 0)
+                    return false;
+                double fwd = 0.0, rev = 0.0;
+                for (std::uint8_t i = 0; i < n; ++i)
+                {
+                    const double l = static_cast<double>(len[backwards ? n - 1 - i : i]);
+                    if (l >= 0.0)
+                        fwd += l;
+                    else
+                        rev -= l;
+                }
+                const double c = fwd + rev;
+                const double tie = kTie * (1.0 + best);
+                const double last = std::fabs(static_cast<double>(len[backwards ? 0 : n - 1]));
+                return !(c < best - tie || (c <= best + tie && last > std::fabs(cand.len[cand.n - 1])));
+            }
+
             /// Ties (cost within kTie relative) go to the word with the longer last segment.
             /// Reeds–Shepp has distinct optimal paths of equal length (C|C|C words and their
             /// duals). A rule that looks at the end of the path is unchanged when the path's
@@ -152,6 +175,11 @@ namespace kinosteer
             bool promising(const T *, std::uint8_t) const
             {
                 return true;
+            }
+            template <class T>
+            bool surelyNotBetter(const T *, std::uint8_t, bool) const
+            {
+                return false;
             }
             void add(const SegmentType *types, const double *len, std::uint8_t n, ReedsSheppFamily family)
             {
@@ -208,10 +236,102 @@ namespace kinosteer
         /// |B|² − 4 for B = (x + s, y − 1 − cos φ) = (x + s, w − 2), w = y + m:
         /// (x + s)² + w(w − 4), free of the cancellation in |B|² − 4 near contact.
         template <class T>
-        inline T bNormSqMinus4(const Goal<T> &g, T bx)
+        inline T bNormSqMinus4(T bx, T w)
         {
-            const T w = g.y + g.m;
             return bx * bx + w * (w - 4.0);
+        }
+
+        /// Heading terms of the lower bounds, for one image heading φ'.
+        template <class T>
+        struct HeadingTerms
+        {
+            T absPhi;       ///< |wrapPi φ'|: t ± v ≡ φ' gives |t| + |v| ≥ this
+            T lslTurn;      ///< 8.1: t, v ∈ [0, π], t + v ≡ φ', so t + v = wrapTwoPi(φ') (minus margin)
+            T quarter;      ///< |wrapPi(φ' − π/2)|
+            T quarterTurn;  ///< 8.10: t ≥ 0 ≥ v, t − v ≡ φ' − π/2, so t − v = wrapTwoPi(φ' − π/2) (minus margin)
+        };
+
+        template <class T>
+        inline T turnBound(T a)  // wrapTwoPi(a) − margin, 0 within the margin of 2π; a ∈ [−π, π)
+        {
+            const T w = a < 0 ? a + RealPi<T>::two : a;
+            return w > RealPi<T>::two - kBoundMargin ? T(0) : w - kBoundMargin;
+        }
+
+        template <class T>
+        inline HeadingTerms<T> headingTerms(T phi)
+        {
+            const T q = wrapPiT(phi - RealPi<T>::half);
+            const T w = wrapPiT(phi);
+            return HeadingTerms<T>{std::fabs(w), turnBound(w), std::fabs(q), turnBound(q)};
+        }
+
+        /// A goal image with the quantities it shares with the other images. The images
+        /// (x, y, φ), (−x, y, −φ), (x, −y, −φ), (−x, −y, φ) change only signs, so the squared
+        /// norms of their circle-centre vectors A = (x − s, y − m), B = (x + s, y + m − 2) come
+        /// in two pairs, bitwise equal within a pair; they and the heading terms (which depend
+        /// on ±φ only) are computed once per goal, not once per formula and image.
+        template <class T>
+        struct Image
+        {
+            Goal<T> g;
+            T a2;   ///< |A|²
+            T b4;   ///< |B|² − 4 (bNormSqMinus4)
+            T bb2;  ///< |B|², summed directly
+            T ua;   ///< √(|A|²)
+            T ra;   ///< √max(0, |A|² − 4)
+            T ub;   ///< √max(0, |B|² − 4)
+            T rb;   ///< √(|B|²)
+            const HeadingTerms<T> *h;
+        };
+
+        /// The shared quantities of the four images of one goal ([0]: as is and time-flip;
+        /// [1]: reflect and both; heading terms [0] for φ, [1] for −φ).
+        template <class T>
+        struct Shared
+        {
+            T a2[2], b4[2], bb2[2];
+            T ua[2], ra[2], ub[2], rb[2];  // their square roots, as the formulas use them
+            const HeadingTerms<T> *h;      // [0] for φ, [1] for −φ (the same for every goal)
+
+            /// @p full = false leaves out |B|² − 4 and its root (the backwards goal's formulas,
+            /// 8.3, 8.9 and 8.10, do not use them).
+            Shared(const Goal<T> &g, const HeadingTerms<T> *heading, bool full) : h(heading)
+            {
+                for (int k = 0; k < 2; ++k)
+                {
+                    const T sy = k == 0 ? g.y : -g.y, ss = k == 0 ? g.s : -g.s;
+                    const T ax = g.x - ss, ay = sy - g.m;
+                    a2[k] = ax * ax + ay * ay;
+                    const T bx = g.x + ss, eta = sy + g.m - 2.0;
+                    b4[k] = full ? bNormSqMinus4(bx, sy + g.m) : T(-16);
+                    bb2[k] = bx * bx + eta * eta;
+                    ua[k] = std::sqrt(a2[k]);
+                    ra[k] = std::sqrt(std::max(T(0), a2[k] - 4.0));
+                    ub[k] = full ? std::sqrt(std::max(T(0), b4[k])) : T(0);
+                    rb[k] = std::sqrt(bb2[k]);
+                }
+            }
+        };
+
+        /// Slack of the sign pre-tests below: an angle whose sine is below −kPreSlack is
+        /// below −Z = −1e-10 by far (also after the ~1e-15 rounding of the vectors), so the
+        /// formula's own test after the arctangent would reject it too. The pre-tests only
+        /// skip arctangents; which candidates are accepted is decided exactly as before.
+        constexpr double kPreSlack = 1e-8;
+
+        /// False when the angle of (px, py) is surely < −Z: py < −kPreSlack·(|px| + |py|).
+        template <class T>
+        inline bool angleMaybeNonNegative(T px, T py)
+        {
+            return !(py < -kPreSlack * (std::fabs(px) + std::fabs(py)));
+        }
+
+        /// False when the angle of (px, py) is surely > Z (and below π − Z).
+        template <class T>
+        inline bool angleMaybeNonPositive(T px, T py)
+        {
+            return !(py > kPreSlack * (std::fabs(px) + std::fabs(py)));
         }
 
         inline SegmentType mirror(SegmentType t) { return t == L ? R : (t == R ? L : S); }
@@ -219,10 +339,10 @@ namespace kinosteer
         /// Emits a formula's result in the image it was computed for: time-flip negates the
         /// lengths, reflection swaps left and right, backwards reverses the order.
         template <class T, class Sink>
-        inline void emit(Sink &sink, const SegmentType *types, const T *len, std::uint8_t n,
+        [[gnu::always_inline]] inline void emit(Sink &sink, const SegmentType *types, const T *len, std::uint8_t n,
                          ReedsSheppFamily family, bool flip, bool reflect, bool backwards)
         {
-            if (!sink.promising(len, n))
+            if (!sink.promising(len, n) || sink.surelyNotBetter(len, n, backwards))
                 return;
             SegmentType ty[5];
             double l[5];
@@ -236,20 +356,31 @@ namespace kinosteer
         }
 
         // ---------------------------------------------------------------- formulas
-        // Each takes the image goal g and writes lengths in the order of its base word.
+        // Each takes the image goal and writes lengths in the order of its base word.
+        // c = cos φ' = 1 − m is the same in every image; s = sin φ' changes sign with φ'.
 
         /// 8.1  L+ S+ L+
         template <class T, class Sink>
-        inline bool lpSpLp(const Goal<T> &g, const Sink &sink, T *out)
+        [[gnu::always_inline]] inline bool lpSpLp(const Image<T> &im, const Sink &sink, T *out)
         {
+            const Goal<T> &g = im.g;
             const T ax = g.x - g.s, ay = g.y - g.m;
-            const T u = std::sqrt(ax * ax + ay * ay);
+            const T u = im.ua;
             // t, v ∈ [0, π] and t + v ≡ φ: the arcs sum to wrapTwoPi(φ) (or 0/2π at φ ≡ 0).
-            const T w = wrapPiT(g.phi) < 0 ? wrapPiT(g.phi) + RealPi<T>::two : wrapPiT(g.phi);
-            if (!sink.worth(u + (w > RealPi<T>::two - kBoundMargin ? T(0) : w - kBoundMargin)))
+            if (!sink.worth(u + im.h->lslTurn))
                 return false;
             // Coincident circles: the straight has no direction; the word is one arc.
-            const T t = u < kTinyStraight ? 0.0 : atan2T(ay, ax);
+            if (u < kTinyStraight)
+            {
+                out[0] = 0.0, out[1] = u, out[2] = wrapPiT(g.phi);
+                return out[2] >= -Z;
+            }
+            // t = ∠A ≥ 0 and v = ∠(e^{iφ}·Ā) ≥ 0, tested on signs before the arctangent.
+            const T c = 1.0 - g.m;
+            if (!angleMaybeNonNegative(ax, ay) ||
+                !angleMaybeNonNegative(c * ax + g.s * ay, g.s * ax - c * ay))
+                return false;
+            const T t = atan2T(ay, ax);
             if (t < -Z)
                 return false;
             const T v = wrapPiT(g.phi - t);
@@ -261,18 +392,24 @@ namespace kinosteer
 
         /// 8.2  L+ S+ R+
         template <class T, class Sink>
-        inline bool lpSpRp(const Goal<T> &g, const Sink &sink, T *out)
+        [[gnu::always_inline]] inline bool lpSpRp(const Image<T> &im, const Sink &sink, T *out)
         {
-            const T bx = g.x + g.s, by = g.y + g.m - 2.0;
-            const T u2 = bNormSqMinus4(g, bx);
+            const Goal<T> &g = im.g;
+            const T u2 = im.b4;
             if (u2 < -kContactSlack)
                 return false;
-            const T u = std::sqrt(std::max(T(0), u2));
+            const T u = im.ub;
             // t − v ≡ φ: t + v ≥ |wrapPi φ|.
-            if (!sink.worth(u + std::fabs(wrapPiT(g.phi)) - kBoundMargin))
+            if (!sink.worth(u + im.h->absPhi - kBoundMargin))
                 return false;
+            const T bx = g.x + g.s, by = g.y + g.m - 2.0;
             // ∠B + atan2(2, u) = ∠(B·(u + 2i)): one arctangent.
-            const T t = atan2T(by * u + 2 * bx, bx * u - 2 * by);
+            const T px = bx * u - 2 * by, py = by * u + 2 * bx;
+            // t = ∠P ≥ 0 and v = ∠(P·e^{−iφ}) ≥ 0.
+            const T c = 1.0 - g.m;
+            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(px * c + py * g.s, py * c - px * g.s))
+                return false;
+            const T t = atan2T(py, px);
             if (t < -Z)
                 return false;
             const T v = wrapPiT(t - g.phi);
@@ -284,16 +421,17 @@ namespace kinosteer
 
         /// 8.3  L+ R− L±  (C|C|C and C|CC)
         template <class T, class Sink>
-        inline bool lpRmL(const Goal<T> &g, const Sink &sink, T *out)
+        [[gnu::always_inline]] inline bool lpRmL(const Image<T> &im, const Sink &sink, T *out)
         {
-            const T ax = g.x - g.s, ay = g.y - g.m;
-            const T a2 = ax * ax + ay * ay;
+            const Goal<T> &g = im.g;
+            const T a2 = im.a2;
             if (a2 > 16.0 + kContactSlack)
                 return false;
-            const T a = std::sqrt(a2);
+            const T a = im.ua;
             // |u| = 2 asin(a/4) ≥ a/2
             if (!sink.worth(0.5 * a))
                 return false;
+            const T ax = g.x - g.s, ay = g.y - g.m;
             const T u = -2.0 * asinT(0.25 * a);
             if (!sink.worth(-u))
                 return false;
@@ -321,10 +459,15 @@ namespace kinosteer
 
         /// 8.7  L+ R+ L− R−  (CC|CC)
         template <class T, class Sink>
-        inline bool lpRupLumRm(const Goal<T> &g, const Sink &sink, T *out)
+        [[gnu::always_inline]] inline bool lpRupLumRm(const Image<T> &im, const Sink &sink, T *out)
         {
+            // ρ = (2 + |B|)/4 ≤ 1 needs |B| ≤ 2 (the slack leaves the rounding-level
+            // boundary cases to the test on ρ below).
+            if (im.bb2 > 4.0 + 1e-9)
+                return false;
+            const Goal<T> &g = im.g;
             const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
-            const T rho = 0.25 * (2.0 + std::sqrt(xi * xi + eta * eta));
+            const T rho = 0.25 * (2.0 + im.rb);
             if (rho > 1.0)
                 return false;
             const T cu = rho, su = std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
@@ -343,12 +486,13 @@ namespace kinosteer
 
         /// 8.8  L+ R− L− R+  (C|CC|C)
         template <class T, class Sink>
-        inline bool lpRumLumRp(const Goal<T> &g, const Sink &sink, T *out)
+        [[gnu::always_inline]] inline bool lpRumLumRp(const Image<T> &im, const Sink &sink, T *out)
         {
-            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
-            const T rho = 1.0 - bNormSqMinus4(g, xi) / 16.0;  // (20 − |B|²)/16
+            const Goal<T> &g = im.g;
+            const T rho = 1.0 - im.b4 / 16.0;  // (20 − |B|²)/16
             if (rho < 0.0 || rho > 1.0)
                 return false;
+            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
             const T cu = rho, su = -std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
             const T u = atan2T(su, cu);  // −acos ρ ∈ [−π/2, 0]
             if (u < -RealPi<T>::half || !sink.worth(-2.0 * u))
@@ -363,19 +507,25 @@ namespace kinosteer
 
         /// 8.9  L+ R−(π/2) S− L−  (C|C[π/2]SC)
         template <class T, class Sink>
-        inline bool lpRmSmLm(const Goal<T> &g, const Sink &sink, T *out)
+        [[gnu::always_inline]] inline bool lpRmSmLm(const Image<T> &im, const Sink &sink, T *out)
         {
-            const T xi = g.x - g.s, eta = g.y - g.m;
-            const T rho2 = xi * xi + eta * eta;
+            const T rho2 = im.a2;
             if (rho2 < 4.0 - kContactSlack)
                 return false;
-            const T r = std::sqrt(std::max(T(0), rho2 - 4.0));
+            const T r = im.ra;
             const T u = 2.0 - r;
             // Heading: t + π/2 ± v ≡ φ, so |t| + |v| ≥ |wrapPi(φ − π/2)|.
-            if (u > Z || !sink.worth(RealPi<T>::half - u + std::fabs(wrapPiT(g.phi - RealPi<T>::half)) - kBoundMargin))
+            if (u > Z || !sink.worth(RealPi<T>::half - u + im.h->quarter - kBoundMargin))
                 return false;
+            const Goal<T> &g = im.g;
+            const T xi = g.x - g.s, eta = g.y - g.m;
             // ∠(ξ, η) + atan2(r, −2) = ∠((ξ + iη)(−2 + ir)): one arctangent.
-            const T t = atan2T(xi * r - 2 * eta, -2 * xi - r * eta);
+            const T px = -2 * xi - r * eta, py = xi * r - 2 * eta;
+            // t = ∠P ≥ 0; v = ∠(e^{i(φ − π/2)}·P̄) ≤ 0, e^{i(φ − π/2)} = s − ic.
+            const T c = 1.0 - g.m;
+            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonPositive(g.s * px - c * py, -g.s * py - c * px))
+                return false;
+            const T t = atan2T(py, px);
             if (t < -Z)
                 return false;
             const T v = wrapPiT(g.phi - RealPi<T>::half - t);
@@ -387,15 +537,20 @@ namespace kinosteer
 
         /// 8.10  L+ R−(π/2) S− R−
         template <class T, class Sink>
-        inline bool lpRmSmRm(const Goal<T> &g, const Sink &sink, T *out)
+        [[gnu::always_inline]] inline bool lpRmSmRm(const Image<T> &im, const Sink &sink, T *out)
         {
-            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
-            const T rho2 = xi * xi + eta * eta;
+            const T rho2 = im.bb2;
             if (rho2 < 4.0 - kContactSlack)
                 return false;
-            const T u = 2.0 - std::sqrt(rho2);
-            // Heading: t + π/2 ± v ≡ φ, so |t| + |v| ≥ |wrapPi(φ − π/2)|.
-            if (u > Z || !sink.worth(RealPi<T>::half - u + std::fabs(wrapPiT(g.phi - RealPi<T>::half)) - kBoundMargin))
+            const T u = 2.0 - im.rb;
+            // Heading: t ≥ 0 ≥ v and t − v ≡ φ − π/2, so |t| + |v| = wrapTwoPi(φ − π/2).
+            if (u > Z || !sink.worth(RealPi<T>::half - u + im.h->quarterTurn))
+                return false;
+            const Goal<T> &g = im.g;
+            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
+            // t = ∠(−η, ξ) ≥ 0; v = ∠(P·e^{i(π/2 − φ)}) ≤ 0, e^{i(π/2 − φ)} = s + ic.
+            const T c = 1.0 - g.m;
+            if (!angleMaybeNonNegative(-eta, xi) || !angleMaybeNonPositive(-eta * g.s - xi * c, -eta * c + xi * g.s))
                 return false;
             const T t = atan2T(xi, -eta);
             if (t < -Z)
@@ -409,17 +564,23 @@ namespace kinosteer
 
         /// 8.11  L+ R−(π/2) S− L−(π/2) R+  (C|C[π/2]SC[π/2]|C)
         template <class T, class Sink>
-        inline bool lpRmSLmRp(const Goal<T> &g, const Sink &sink, T *out)
+        [[gnu::always_inline]] inline bool lpRmSLmRp(const Image<T> &im, const Sink &sink, T *out)
         {
-            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
-            const T r2 = bNormSqMinus4(g, xi);  // ρ² − 4
+            const T r2 = im.b4;  // ρ² − 4
             if (r2 < -kContactSlack)
                 return false;
-            const T u = 4.0 - std::sqrt(std::max(T(0), r2));
+            const T u = 4.0 - im.ub;
             // Heading: t − v ≡ φ, so |t| + |v| ≥ |wrapPi φ|.
-            if (u > Z || !sink.worth(RealPi<T>::pi - u + std::fabs(wrapPiT(g.phi)) - kBoundMargin))
+            if (u > Z || !sink.worth(RealPi<T>::pi - u + im.h->absPhi - kBoundMargin))
                 return false;
-            const T t = wrapPiT(atan2T((4.0 - u) * xi - 2.0 * eta, -2.0 * xi + (u - 4.0) * eta));
+            const Goal<T> &g = im.g;
+            const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
+            const T px = -2.0 * xi + (u - 4.0) * eta, py = (4.0 - u) * xi - 2.0 * eta;
+            // t = ∠P ≥ 0 and v = ∠(P·e^{−iφ}) ≥ 0.
+            const T c = 1.0 - g.m;
+            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(px * c + py * g.s, py * c - px * g.s))
+                return false;
+            const T t = wrapPiT(atan2T(py, px));
             if (t < -Z)
                 return false;
             const T v = wrapPiT(t - g.phi);
@@ -430,19 +591,23 @@ namespace kinosteer
         }
 
         /// Applies formula @p F to the four images of @p g and emits what is valid.
-        template <class T, class Sink, bool (*F)(const Goal<T> &, const Sink &, T *)>
-        inline void fourWays(Sink &sink, const Goal<T> &g, const SegmentType *types, std::uint8_t n,
-                             ReedsSheppFamily family, bool backwards)
+        template <class T, class Sink, bool (*F)(const Image<T> &, const Sink &, T *)>
+        [[gnu::always_inline]] inline void fourWays(Sink &sink, const Goal<T> &g, const Shared<T> &sh, const SegmentType *types,
+                             std::uint8_t n, ReedsSheppFamily family, bool backwards)
         {
             T out[5];
-            const Goal<T> images[4] = {
-                {g.x, g.y, g.phi, g.s, g.m},      // as is
-                {-g.x, g.y, -g.phi, -g.s, g.m},   // time-flip
-                {g.x, -g.y, -g.phi, -g.s, g.m},   // reflect
-                {-g.x, -g.y, g.phi, g.s, g.m}};   // both
-            for (int k = 0; k < 4; ++k)
-                if (F(images[k], sink, out))
-                    emit(sink, types, out, n, family, k == 1 || k == 3, k >= 2, backwards);
+            // as is
+            if (F(Image<T>{{g.x, g.y, g.phi, g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], &sh.h[0]}, sink, out))
+                emit(sink, types, out, n, family, false, false, backwards);
+            // time-flip
+            if (F(Image<T>{{-g.x, g.y, -g.phi, -g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], &sh.h[1]}, sink, out))
+                emit(sink, types, out, n, family, true, false, backwards);
+            // reflect
+            if (F(Image<T>{{g.x, -g.y, -g.phi, -g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], &sh.h[1]}, sink, out))
+                emit(sink, types, out, n, family, false, true, backwards);
+            // both
+            if (F(Image<T>{{-g.x, -g.y, g.phi, g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], &sh.h[0]}, sink, out))
+                emit(sink, types, out, n, family, true, true, backwards);
         }
 
         template <class T, class Sink>
@@ -456,20 +621,23 @@ namespace kinosteer
             static constexpr SegmentType tLRSR[] = {L, R, S, R};
             static constexpr SegmentType tLRSLR[] = {L, R, S, L, R};
             using F = ReedsSheppFamily;
+            const HeadingTerms<T> heading[2] = {headingTerms(g.phi), headingTerms(-g.phi)};
+            const Shared<T> sg(g, heading, true);
             // Cheapest and most often optimal first, so the bounds prune the rest.
-            fourWays<T, Sink, lpSpLp<T, Sink>>(sink, g, tLSL, 3, F::CSC, false);
-            fourWays<T, Sink, lpSpRp<T, Sink>>(sink, g, tLSR, 3, F::CSC, false);
+            fourWays<T, Sink, lpSpLp<T, Sink>>(sink, g, sg, tLSL, 3, F::CSC, false);
+            fourWays<T, Sink, lpSpRp<T, Sink>>(sink, g, sg, tLSR, 3, F::CSC, false);
             const T c = 1.0 - g.m;
             const Goal<T> b{g.x * c + g.y * g.s, g.x * g.s - g.y * c, g.phi, g.s, g.m};
-            fourWays<T, Sink, lpRmL<T, Sink>>(sink, g, tLRL, 3, F::CCC, false);
-            fourWays<T, Sink, lpRmL<T, Sink>>(sink, b, tLRL, 3, F::CCC, true);
-            fourWays<T, Sink, lpRupLumRm<T, Sink>>(sink, g, tLRLR, 4, F::CCCC, false);
-            fourWays<T, Sink, lpRumLumRp<T, Sink>>(sink, g, tLRLR, 4, F::CCCC, false);
-            fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, g, tLRSL, 4, F::CCSC, false);
-            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, g, tLRSR, 4, F::CCSC, false);
-            fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, b, tLRSL, 4, F::CCSC, true);
-            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, b, tLRSR, 4, F::CCSC, true);
-            fourWays<T, Sink, lpRmSLmRp<T, Sink>>(sink, g, tLRSLR, 5, F::CCSCC, false);
+            const Shared<T> sb(b, heading, false);
+            fourWays<T, Sink, lpRmL<T, Sink>>(sink, g, sg, tLRL, 3, F::CCC, false);
+            fourWays<T, Sink, lpRmL<T, Sink>>(sink, b, sb, tLRL, 3, F::CCC, true);
+            fourWays<T, Sink, lpRupLumRm<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
+            fourWays<T, Sink, lpRumLumRp<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
+            fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, g, sg, tLRSL, 4, F::CCSC, false);
+            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, g, sg, tLRSR, 4, F::CCSC, false);
+            fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, b, sb, tLRSL, 4, F::CCSC, true);
+            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, b, sb, tLRSR, 4, F::CCSC, true);
+            fourWays<T, Sink, lpRmSLmRp<T, Sink>>(sink, g, sg, tLRSLR, 5, F::CCSCC, false);
         }
 
         /// Goals within this normalized size of the start (|x| + |y| + |φ|) are solved in
@@ -566,7 +734,9 @@ namespace kinosteer
         BestSink sink;
         sink.model = model(weights_, rho_);
         sink.turning = std::max(0.0, std::fabs(l.goal.phi) - kBoundMargin);
-        sink.floor = std::max(sink.turning, std::hypot(l.goal.x, l.goal.y) * (1.0 - kBoundMargin));
+        const double d2 = l.goal.x * l.goal.x + l.goal.y * l.goal.y;
+        const double d = d2 < 1e300 ? std::sqrt(d2) : std::hypot(l.goal.x, l.goal.y);
+        sink.floor = std::max(sink.turning, d * (1.0 - kBoundMargin));
         evaluate(l.goal, sink);
         return toPath(sink.cand, sink.best, rho_);
     }

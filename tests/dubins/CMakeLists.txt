@@ -5,3 +5,4 @@ if(KINOSTEER_LONG_TESTS)
   set_tests_properties(dubins_DubinsSteering_long PROPERTIES TIMEOUT 7200 LABELS long
     ENVIRONMENT "KINOSTEER_TEST_SCALE=100")
 endif()
+kinosteer_add_test(dubins_DubinsFastSelection_test SOURCES DubinsFastSelection_test.cpp)

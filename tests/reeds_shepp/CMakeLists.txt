@@ -4,3 +4,4 @@ if(KINOSTEER_LONG_TESTS)
   set_tests_properties(reeds_shepp_ReedsSheppSteering_long PROPERTIES TIMEOUT 7200 LABELS long
     ENVIRONMENT "KINOSTEER_TEST_SCALE=100")
 endif()
+kinosteer_add_test(reeds_shepp_ReedsSheppFastSelection_test SOURCES ReedsSheppFastSelection_test.cpp)

@@ -16,6 +16,9 @@
 ///   optimal word (OMPL then returns ≈ 2.414·L for a straight move of length L);
 /// - candidates whose cheap lower bound (a straight part, or a fixed π/2 arc plus a straight
 ///   part) already exceeds the best found are skipped before any arctangent;
+/// - the quantities the four images of a goal share (circle-centre norms and their roots,
+///   heading terms) are computed once, and sign tests on the vectors whose angles are the
+///   arcs skip the arctangents whose result the sign slack would reject;
 /// - an optional cost L_forward + w_rev·L_reverse + w_cusp·cusps (ReedsSheppCost).
 
 #include <array>
