@@ -22,7 +22,8 @@ namespace
         "usage: kinosteer_benchmark CONFIG.cfg [--output DIR] [--resource-path DIRS] [--plugin-path DIRS]\n"
         "                           [--run-count N] [--time-limit S] [--seed N] [--shard K/N] [--jobs J] [--quiet]\n"
         "Runs every [planner] of CONFIG in the sampled and analytical connection modes and writes\n"
-        "DIR/<name>.log (OMPL benchmark log), DIR/report.html and DIR/summary.json.\n";
+        "DIR/<name>.log (OMPL benchmark log), DIR/<name>.paths (the world and best paths, for\n"
+        "kinosteer_report), DIR/report.html and DIR/summary.json.\n";
 
     [[noreturn]] void usage(const std::string &msg)
     {
@@ -121,8 +122,12 @@ int main(int argc, char **argv)
                                                 : "";
         const std::string log = output + "/" + name + suffix + ".log";
         writeLogFile(log, result.experiment);
+        // The world and the best paths, which an OMPL log cannot hold, for kinosteer_report.
+        const std::string drawing = drawingPathFor(log);
+        writeDrawingFile(drawing, DrawingSidecar{result.drawing, result.paths, result.warnings});
         const std::string report = writeReport(output, cfg, result);
-        std::cout << "log:     " << log << "\nreport:  " << report << "\nsummary: " << output << "/summary.json\n";
+        std::cout << "log:     " << log << "\ndrawing: " << drawing << "\nreport:  " << report
+                  << "\nsummary: " << output << "/summary.json\n";
         return 0;
     }
     catch (const std::exception &e)

@@ -37,3 +37,52 @@ if(TARGET kinosteer_benchmark)
   set_tests_properties(harness_end_to_end PROPERTIES LABELS harness TIMEOUT 600
     ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 endif()
+
+# ---- The log reader, the drawing sidecar, kinosteer_report and the double-integrator plugin.
+kinosteer_add_test(harness_BenchmarkLogReader_test SOURCES BenchmarkLogReader_test.cpp LABELS harness)
+kinosteer_add_test(harness_LqrDoubleIntegratorPlugin_test SOURCES LqrDoubleIntegratorPlugin_test.cpp LABELS harness)
+add_dependencies(harness_LqrDoubleIntegratorPlugin_test kinosteer_system_lqr_double_integrator)
+add_executable(harness_log_roundtrip log_roundtrip.cpp)
+target_link_libraries(harness_log_roundtrip PRIVATE kinosteer::kinosteer)
+if(TARGET kinosteer_benchmark AND TARGET kinosteer_report)
+  set(_tiny_run "${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_run.log")
+  # kinosteer_report on bad input: a clear message naming file:line, exit 1, no output.
+  function(kinosteer_report_case name rc regex)
+    add_test(NAME harness_report_bad_${name}
+      COMMAND ${CMAKE_COMMAND} -DREPORT=$<TARGET_FILE:kinosteer_report> -DLOG=${_tiny_run}
+        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/report_bad_${name} -DEXPECT_RC=${rc} "-DEXPECT_STDERR=${regex}" ${ARGN}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/run_report_case.cmake)
+    set_tests_properties(harness_report_bad_${name} PROPERTIES LABELS harness)
+  endfunction()
+  kinosteer_report_case(no_logs 2 "kinosteer_report: no benchmark log given" "-DARGS=")
+  kinosteer_report_case(unknown_option 2 "unknown option --colour" "-DARGS=--colour")
+  kinosteer_report_case(missing_log 1 "/nonexistent/x.log: cannot open benchmark log: No such file"
+    "-DARGS=/nonexistent/x.log")
+  kinosteer_report_case(one_of_two_missing 1 "/nonexistent/y.log: cannot open benchmark log"
+    "-DARGS=${_tiny_run}@@/nonexistent/y.log")
+  kinosteer_report_case(malformed_count 1 "case.log:2: expected 'Experiment …', got 'Experimen tiny'"
+    "-DFROM=Experiment tiny" "-DTO=Experimen tiny")
+  kinosteer_report_case(malformed_run 1 "case.log:[0-9]+: expected [0-9]+ run values each followed by '; ', got '.*; '"
+    -DDROP_RUN_VALUE=1)
+  kinosteer_report_case(missing_planner_end 1 "case.log:[0-9]+: expected '.' ending planner control_RRT\\[sampled\\], got 'control_KPIECE1\\[sampled\\]'"
+    "-DFROM=\n.\n" "-DTO=\n")
+  kinosteer_report_case(truncated 1 "case.log:[0-9]+: expected .*, got the end of the file" -DTRUNCATE=1500)
+  kinosteer_report_case(malformed_sidecar 1 "case.paths:2: expected 'bounds XMIN YMIN XMAX YMAX', got 'bounds -8 -7 8'"
+    "-DPATHS_FROM=bounds -8 -7 8 7" "-DPATHS_TO=bounds -8 -7 8")
+
+  # kinosteer_report on real runs: round trip, exact rebuild, comparison, Chromium.
+  add_test(NAME harness_report_end_to_end
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DREPORT=$<TARGET_FILE:kinosteer_report>
+      -DROUNDTRIP=$<TARGET_FILE:harness_log_roundtrip> -DCONFIG=${_tiny} -DFIXTURES=${CMAKE_CURRENT_SOURCE_DIR}/data
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/report_e2e -P ${CMAKE_CURRENT_SOURCE_DIR}/report_end_to_end.cmake)
+  set_tests_properties(harness_report_end_to_end PROPERTIES LABELS harness TIMEOUT 600
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+
+  # The double integrator planned by the harness: both modes run, analytical ones solve.
+  add_test(NAME harness_double_integrator
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark>
+      -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_di.cfg -DWORK=${CMAKE_CURRENT_BINARY_DIR}/di
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/double_integrator.cmake)
+  set_tests_properties(harness_double_integrator PROPERTIES LABELS harness TIMEOUT 300
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+endif()

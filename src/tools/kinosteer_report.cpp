@@ -1,0 +1,93 @@
+// kinosteer_report LOG... [--output DIR]: rebuilds report.html and summary.json from OMPL
+// benchmark logs written by kinosteer_benchmark; with several logs, a side-by-side
+// comparison (per planner and mode, one column group per log).
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "kinosteer/harness/BenchmarkLogReader.h"
+#include "kinosteer/harness/Report.h"
+
+using namespace kinosteer::harness;
+
+namespace
+{
+    const char *kUsage =
+        "usage: kinosteer_report LOG... [--output DIR]\n"
+        "Rebuilds DIR/report.html and DIR/summary.json from OMPL benchmark logs written by\n"
+        "kinosteer_benchmark. One log: its report (the world is drawn from LOG's sidecar\n"
+        "STEM.paths when present). Several logs: a comparison, one column group per log, labelled\n"
+        "by the log file names. DIR defaults to the log's directory for one log and to\n"
+        "./kinosteer-comparison for several.\n";
+
+    [[noreturn]] void usage(const std::string &msg)
+    {
+        std::cerr << "kinosteer_report: " << msg << "\n\n" << kUsage;
+        std::exit(2);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::vector<std::string> logs;
+    std::string output;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        if (a == "--help" || a == "-h")
+        {
+            std::cout << kUsage;
+            return 0;
+        }
+        else if (a == "--output")
+        {
+            if (i + 1 >= argc)
+                usage("--output needs a value");
+            output = argv[++i];
+        }
+        else if (!a.empty() && a[0] == '-')
+            usage("unknown option " + a);
+        else
+            logs.push_back(a);
+    }
+    if (logs.empty())
+        usage("no benchmark log given");
+    try
+    {
+        // Everything is read and rendered before anything is written: bad input leaves no output.
+        std::vector<ReportInput> inputs;
+        for (const auto &log : logs)
+            inputs.push_back(readReportInput(log));
+        uniqueLabels(inputs);
+        const ReportFiles files = renderReport(inputs);
+        if (output.empty())
+        {
+            if (logs.size() == 1)
+            {
+                output = std::filesystem::path(logs.front()).parent_path().string();
+                if (output.empty())
+                    output = ".";
+            }
+            else
+                output = "kinosteer-comparison";
+        }
+        std::error_code ec;
+        std::filesystem::create_directories(output, ec);
+        if (ec)
+            throw std::runtime_error("cannot create output directory " + output + ": " + ec.message());
+        const std::string report = writeReportFiles(output, files);
+        for (const auto &in : inputs)
+            if (!in.hasDrawing)
+                std::cerr << "kinosteer_report: note: " << in.note << "\n";
+        std::cout << "report:  " << report << "\nsummary: " << output << "/summary.json\n";
+        return 0;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "kinosteer_report: error: " << e.what() << "\n";
+        return 1;
+    }
+}
