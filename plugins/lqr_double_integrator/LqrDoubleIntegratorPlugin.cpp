@@ -236,6 +236,7 @@ namespace kinosteer::plugins
             // The fixed-final-state cost is asymmetric (a moving state must loop back);
             // bidirectional planners are refused.
             s.symmetric = space->hasSymmetricDistance();
+            s.drivesAlongHeading = false;  // the footprint translates; no driving direction
             return s;
         }
     };

@@ -57,6 +57,7 @@ namespace kinosteer::plugins
             s.pose = [](const ompl::base::State *st) { return poseOf(st); };
             s.setPose = [](ompl::base::State *st, const Pose2 &p) { kinosteer::setPose(st, p); };
             s.symmetric = true;
+            s.drivesAlongHeading = false;
             return s;
         }
     };

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cmath>
 #include <csignal>
 #include <cstring>
@@ -26,6 +27,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -190,11 +192,17 @@ namespace kinosteer::harness
         }
 
         /// The work of one run, in the child process.
-        void childRun(const Problem &pb, const PlannerVariant &v, const std::map<std::string, std::string> &params,
-                      unsigned long seed, int fd)
+        [[noreturn]] void childRun(const Problem &pb, const PlannerVariant &v,
+                                   const std::map<std::string, std::string> &params, unsigned long seed, int fd)
         {
             ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
             ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+            // KINOSTEER_HARNESS_PROFILE=1 prints where a run's time goes (setup, solve, measuring).
+            const bool profile = std::getenv("KINOSTEER_HARNESS_PROFILE") != nullptr;
+            const auto tStart = std::chrono::steady_clock::now();
+            auto since = [](std::chrono::steady_clock::time_point t) {
+                return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+            };
             if (pb.memLimit > 0)
             {
                 struct rlimit rl;
@@ -255,16 +263,20 @@ namespace kinosteer::harness
                 planner->params().setParam(k, val);
             planner->setProblemDefinition(pdef);
             planner->setup();
+            const double setupTime = since(tStart);
 
-            // Best cost over time, sampled every 0.1 s while the planner runs.
-            std::atomic<bool> done{false};
+            // Best cost over time, sampled every 0.1 s while the planner runs; the sampler
+            // wakes as soon as the planner returns (no sleep to wait out).
+            bool done = false;
+            std::mutex doneMutex;
+            std::condition_variable doneSignal;
             std::vector<std::pair<double, double>> samples;
             const auto t0 = std::chrono::steady_clock::now();
             std::thread sampler([&] {
-                while (!done.load())
+                std::unique_lock<std::mutex> lock(doneMutex);
+                while (!done)
                 {
-                    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-                    if (done.load())
+                    if (doneSignal.wait_for(lock, std::chrono::milliseconds(100), [&] { return done; }))
                         break;
                     double best = INFINITY;
                     if (pdef->hasExactSolution())
@@ -273,6 +285,14 @@ namespace kinosteer::harness
                                          best);
                 }
             });
+            auto stopSampler = [&] {
+                {
+                    std::lock_guard<std::mutex> lock(doneMutex);
+                    done = true;
+                }
+                doneSignal.notify_all();
+                sampler.join();
+            };
             ob::PlannerStatus status;
             try
             {
@@ -280,13 +300,11 @@ namespace kinosteer::harness
             }
             catch (...)
             {
-                done = true;
-                sampler.join();
+                stopSampler();
                 throw;
             }
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            done = true;
-            sampler.join();
+            stopSampler();
 
             const bool haveSolution = pdef->hasSolution();
             const bool exact = pdef->hasExactSolution();
@@ -303,6 +321,7 @@ namespace kinosteer::harness
             if (continuousSteps)
                 sendLine(fd, "colliding steps INTEGER\t" + std::to_string(continuousSteps->collidingSteps()));
             sendLine(fd, "seed INTEGER\t" + std::to_string(seed));
+            const auto tData = std::chrono::steady_clock::now();
             ob::PlannerData data(si);
             planner->getPlannerData(data);
             sendLine(fd, "graph states INTEGER\t" + std::to_string(data.numVertices()));
@@ -346,7 +365,8 @@ namespace kinosteer::harness
                 sendLine(fd, "path length REAL\t" + fmt(length));
                 sendLine(fd, "duration REAL\t" + fmt(duration));
                 sendLine(fd, "cost REAL\t" + fmt(cost));
-                sendLine(fd, "cusps INTEGER\t" + std::to_string(cusps));
+                if (s.drivesAlongHeading)
+                    sendLine(fd, "cusps INTEGER\t" + std::to_string(cusps));
                 for (const auto &p : poses)
                     sendLine(fd, "pose\t" + fmt(p[0]) + " " + fmt(p[1]) + " " + fmt(p[2]));
             }
@@ -355,8 +375,13 @@ namespace kinosteer::harness
             for (const auto &[t, c] : samples)
                 sendLine(fd, "progress\t" + fmt(t) + " " + fmt(c));
             sendLine(fd, "end\t1");
-            si->freeState(start);
-            si->freeState(goal);
+            if (profile)
+                std::cerr << "profile " << v.label << ": setup " << setupTime << " s, solve " << elapsed
+                          << " s, planner data + path + report " << since(tData) << " s\n";
+            // The result is out: leave without tearing the planner's data structures down
+            // (freeing a large tree would only add to the measured overhead).
+            close(fd);
+            _exit(0);
         }
 
         RunOutcome parseOutcome(const std::string &text)
@@ -605,6 +630,9 @@ namespace kinosteer::harness
         std::vector<std::map<std::string, std::string>> variantParams;
         std::map<std::string, std::set<std::string>> accepted;  // planner → parameters some variant has
         std::set<std::string> noControls;                       // control variants of a system without controls
+        // The throwaway planners below would print OMPL's parameter messages.
+        const ompl::msg::LogLevel logLevel = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         for (ConnectionMode m : pb.modes)
             for (const auto &[name, params] : pb.planners)
                 for (PlannerVariant &v : plannerVariants(name, m))
@@ -642,6 +670,7 @@ namespace kinosteer::harness
                     variants.push_back(v);
                     variantParams.push_back(mine);
                 }
+        ompl::msg::setLogLevel(logLevel);
         for (const auto &[name, params] : pb.planners)
             for (const auto &kv : params)
                 if (!accepted[name].count(kv.first))

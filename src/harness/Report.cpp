@@ -184,7 +184,8 @@ namespace kinosteer::harness
                     s.times.push_back(num(run, "time REAL"));
                     s.lengths.push_back(len);
                     s.goalDistances.push_back(num(run, "goal distance REAL"));
-                    cusps.push_back(num(run, "cusps INTEGER"));
+                    if (std::isfinite(num(run, "cusps INTEGER")))  // systems without a heading have none
+                        cusps.push_back(num(run, "cusps INTEGER"));
                 }
             }
             s.medianTime = median(solvedTimes);
@@ -221,7 +222,11 @@ namespace kinosteer::harness
             std::ostringstream json;
             json << "{" << head << "\"experiment\":\"" << esc(e.name) << "\",\"config\":\"" << esc(in.config)
                  << "\",\"seed\":" << e.seed << ",\"time_limit\":" << jsonNum(e.timeLimit)
-                 << ",\"run_count\":" << e.runCount << ",\"best_known_length\":" << jsonNum(bestKnown)
+                 << ",\"run_count\":" << e.runCount << ",\"best_known_length\":" << jsonNum(bestKnown);
+            // What the harness added to the planners' own time (absent in logs of other tools).
+            const auto overhead = e.properties.find("harness overhead REAL");
+            json << ",\"harness_overhead\":"
+                 << (overhead == e.properties.end() ? std::string("null") : jsonNum(std::strtod(overhead->second.c_str(), nullptr)))
                  << ",\"planners\":[";
             for (std::size_t i = 0; i < sums.size(); ++i)
             {

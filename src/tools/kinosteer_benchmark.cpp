@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <string>
 
@@ -128,6 +129,11 @@ int main(int argc, char **argv)
         const std::string report = writeReport(output, cfg, result);
         std::cout << "log:     " << log << "\ndrawing: " << drawing << "\nreport:  " << report
                   << "\nsummary: " << output << "/summary.json\n";
+        if (result.plannerTime > 0.0)
+            std::cout << "time:    planners " << std::fixed << std::setprecision(2) << result.plannerTime
+                      << " s, runs " << result.runWallTime << " s (harness overhead "
+                      << std::setprecision(1) << 100.0 * (result.runWallTime - result.plannerTime) / result.plannerTime
+                      << " %)\n";
         return 0;
     }
     catch (const std::exception &e)

@@ -89,6 +89,10 @@ namespace kinosteer::plugin
         std::function<void(ompl::base::State *, const Pose2 &)> setPose;
         /// Whether the steering distance is symmetric (bidirectional planners need it).
         bool symmetric{true};
+        /// Whether the system moves along its pose's heading (cars, unicycle): then a path's
+        /// cusps (reversals of the motion along the heading) are counted. False for a body
+        /// without a driving direction (the rigid body, the double integrator).
+        bool drivesAlongHeading{true};
     };
 
     /// The same propagation without steering: what the sampled connection mode plans with.
