@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "kinosteer/collision/CarConnector.h"
 #include "kinosteer/ompl/CarPropagator.h"
 #include "kinosteer/ompl/SteeringMotionValidator.h"
 #include "kinosteer/collision/PathTraversal.h"
@@ -18,6 +19,8 @@ namespace kinosteer::plugins
         return {{"turningradius", "turning radius ρ in metres (OMPL.app's key; default 1)"},
                 {"speed", "forward speed of the car in m/s (default 1)"},
                 {"propagation_step", "control propagation step in seconds (default 0.1)"},
+                {"alternative_words", "steered control planners try up to this many longer words when the "
+                                      "shortest collides (default 0: shortest only)"},
                 {"min_control_steps", "minimum control duration in steps (default 1)"},
                 {"max_control_steps", "maximum control duration in steps (default 50)"}};
     }
@@ -61,6 +64,33 @@ namespace kinosteer::plugins
             const double *u = c->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
             return std::make_unique<collision::TwistTraversal>(poseOf(st), u[0], u[0] * u[1], duration);
         };
+        const double alternatives = keys.number("alternative_words", 0.0);
+        if (!(alternatives >= 0.0) || alternatives != std::floor(alternatives) || alternatives > 1000.0)
+            keys.fail("alternative_words", "must be a whole number in [0, 1000], got " + std::to_string(alternatives));
+        if (alternatives > 0.0)
+        {
+            const std::size_t words = static_cast<std::size_t>(alternatives) + 1;
+            s.avoidingPropagator = [prop, words](ompl::control::SpaceInformation *si,
+                                                 std::shared_ptr<const collision::CollisionChecker> checker,
+                                                 std::shared_ptr<std::atomic<std::size_t>> queries)
+                -> ompl::control::StatePropagatorPtr {
+                std::shared_ptr<Propagator> p = prop(si);
+                auto steering = p->steering();  // a copy: the chooser must not own p
+                p->setPathChooser([steering, checker, queries, words](const Pose2 &a,
+                                                                      const Pose2 &b) -> std::optional<CarPath> {
+                    collision::ConnectOptions options;
+                    options.maxWords = words;
+                    collision::ConnectStats stats;
+                    const auto found = collision::connectAvoiding(steering, *checker, a, b, options, &stats);
+                    if (queries)
+                        *queries += stats.queries;
+                    if (!found)
+                        return std::nullopt;
+                    return found->path;
+                });
+                return p;
+            };
+        }
         s.propagationStep = positiveKey(keys, "propagation_step", 0.1);
         s.minControlSteps = static_cast<unsigned int>(positiveKey(keys, "min_control_steps", 1));
         s.maxControlSteps = static_cast<unsigned int>(positiveKey(keys, "max_control_steps", 50));

@@ -214,12 +214,17 @@ namespace kinosteer::harness
             oc::SpaceInformationPtr csi;
             std::shared_ptr<collision::ContinuousControlPropagator> continuousSteps;
             std::shared_ptr<collision::ContinuousMotionValidator> continuousMotions;
+            auto avoidingQueries = std::make_shared<std::atomic<std::size_t>>(0);
             if (v.geometric)
                 si = std::make_shared<ob::SpaceInformation>(s.steeringSpace);
             else
             {
                 csi = std::make_shared<oc::SpaceInformation>(s.controlStateSpace, s.controlSpace);
-                oc::StatePropagatorPtr propagator = s.propagator(csi.get(), v.steered);
+                // Steered planners steer around obstacles when the system offers it (the cars'
+                // alternative_words): the cheapest collision-free word instead of the shortest.
+                oc::StatePropagatorPtr propagator = v.steered && s.avoidingPropagator
+                                                        ? s.avoidingPropagator(csi.get(), pb.checker, avoidingQueries)
+                                                        : s.propagator(csi.get(), v.steered);
                 if (pb.continuous && s.controlTraversal)
                 {
                     // Every propagation step is checked along its exact motion; a colliding
@@ -314,7 +319,8 @@ namespace kinosteer::harness
             // Collision checks: state checks plus the distance queries of continuous checks.
             const long stateChecks = counting->count.load();
             const long queries = static_cast<long>(continuousMotions ? continuousMotions->distanceQueries() : 0) +
-                                 static_cast<long>(continuousSteps ? continuousSteps->distanceQueries() : 0);
+                                 static_cast<long>(continuousSteps ? continuousSteps->distanceQueries() : 0) +
+                                 static_cast<long>(avoidingQueries->load());
             sendLine(fd, "collision checks INTEGER\t" + std::to_string(stateChecks + queries));
             sendLine(fd, "state checks INTEGER\t" + std::to_string(stateChecks));
             sendLine(fd, "distance queries INTEGER\t" + std::to_string(queries));
@@ -728,6 +734,8 @@ namespace kinosteer::harness
             e.planners[v].name = variants[v].label;
             e.planners[v].common = variantParams[v];
             e.planners[v].common["steer mode"] = toString(variants[v].mode);
+            if (variants[v].steered && pb.setup.avoidingPropagator)
+                e.planners[v].common["steering"] = "cheapest collision-free word";
             e.planners[v].progressProperties = {"time REAL", "best cost REAL"};
         }
         std::vector<std::vector<std::pair<unsigned int, RunOutcome>>> outcomes(variants.size());

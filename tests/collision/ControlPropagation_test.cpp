@@ -19,8 +19,11 @@
 
 #include "TestSeed.h"
 #include "WorldFixtures.h"
+#include "kinosteer/collision/CarConnector.h"
 #include "kinosteer/collision/CollisionStateValidityChecker.h"
 #include "kinosteer/collision/ContinuousControlPropagator.h"
+#include "kinosteer/dubins/DubinsPropagator.h"
+#include "kinosteer/dubins/DubinsStateSpace.h"
 #include "kinosteer/reeds_shepp/ReedsSheppPropagator.h"
 #include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
 
@@ -243,6 +246,66 @@ TEST(ControlPropagation, ControlRrtSolutionNeverCutsAWall)
         EXPECT_GT(segments, 0u);
         EXPECT_GT(rig.continuous->collidingSteps(), 0u) << "the walls should have stopped some steps";
     }
+}
+
+TEST(ControlPropagation, SteeringAlongTheCheapestFreeWord)
+{
+    // Where the shortest Dubins word collides, a car propagator whose path chooser is
+    // connectAvoiding steers along a longer free word: chaining steer() + propagate() from
+    // the start reaches the goal, and every piece driven is collision-free.
+    std::mt19937_64 rng(test::seed(5302));
+    const test::RefWorld w = test::randomWorld(rng, 25, 12, 12.0);
+    const Footprint f = Footprint::box(1.6, 0.8, 0.5);
+    auto checker = std::make_shared<CollisionChecker>(w.world, f);
+    const double rho = 1.5;
+    auto space = std::make_shared<DubinsStateSpace>(rho);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(-12);
+    bounds.setHigh(12);
+    space->setBounds(bounds);
+    auto si = std::make_shared<oc::SpaceInformation>(space, DubinsPropagator::controlSpace(space, rho, 1.0));
+    auto prop = std::make_shared<DubinsPropagator>(si, rho);
+    const DubinsSteering steering = prop->steering();
+    prop->setPathChooser([&](const Pose2 &a, const Pose2 &b) -> std::optional<CarPath> {
+        const auto p = connectAvoiding(steering, *checker, a, b);
+        return p ? std::optional<CarPath>(p->path) : std::nullopt;
+    });
+    si->setStatePropagator(prop);
+    si->setPropagationStepSize(0.05);
+    si->setup();
+    ob::ScopedState<> from(space), to(space), cur(space), next(space);
+    oc::Control *c = si->allocControl();
+    std::size_t rescued = 0;
+    for (int i = 0; i < 400 && rescued < 25; ++i)
+    {
+        const Pose2 a = test::randomValidPose(rng, w, f, 11.0), b = test::randomValidPose(rng, w, f, 11.0);
+        if (checkTraversal(*checker, CarPathTraversal(a, steering.solve(a, b).path)).valid)
+            continue;  // the shortest word is free: nothing to avoid
+        const auto alt = connectAvoiding(steering, *checker, a, b);
+        if (!alt)
+            continue;
+        ++rescued;
+        setPose(from.get(), a);
+        setPose(to.get(), b);
+        space->copyState(cur.get(), from.get());
+        bool reached = false;
+        for (int piece = 0; piece < 8 && !reached; ++piece)
+        {
+            double duration = 0.0;
+            ASSERT_TRUE(prop->steer(cur.get(), to.get(), c, duration)) << "pair " << i << " piece " << piece;
+            const double *u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+            const TwistTraversal driven(poseOf(cur.get()), u[0], u[0] * u[1], duration);
+            EXPECT_FALSE(test::denseTruth(w, f, driven, false).collides)
+                << "pair " << i << " piece " << piece << " from " << toString(poseOf(cur.get()));
+            prop->propagate(cur.get(), c, duration, next.get());
+            space->copyState(cur.get(), next.get());
+            reached = space->distance(cur.get(), to.get()) < 1e-6;
+        }
+        EXPECT_TRUE(reached) << "pair " << i << ": " << toString(a) << " -> " << toString(b);
+    }
+    std::cout << "[ avoid    ] " << rescued << " pairs whose shortest word collides steered along a free word\n";
+    EXPECT_GT(rescued, 5u);
+    si->freeControl(c);
 }
 
 TEST(ControlPropagation, BadInput)

@@ -10,7 +10,9 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <cmath>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -43,7 +45,8 @@ namespace kinosteer
         bool allowReverse_;
     };
 
-    /// Closed-form car propagation and steering along a car steering function's path.
+    /// Closed-form car propagation and steering along a car steering function's path (the
+    /// optimal one, or the one a PathChooser picks).
     /// @tparam Steering DubinsSteering or ReedsSheppSteering (solve() returns a type with
     ///         a `path` member of type CarPath).
     template <class Steering>
@@ -70,6 +73,12 @@ namespace kinosteer
 
         const Steering &steering() const { return steering_; }
 
+        /// Chooses the path steer() follows from one pose to another instead of the optimal
+        /// one (e.g. the cheapest collision-free word, collision::connectAvoiding); nullopt
+        /// falls back to the optimal path. Must be thread-safe. Empty: always optimal.
+        using PathChooser = std::function<std::optional<CarPath>(const Pose2 &, const Pose2 &)>;
+        void setPathChooser(PathChooser chooser) { chooser_ = std::move(chooser); }
+
     protected:
         /// The first non-empty segment of the optimal path, at full speed.
         bool steerPiece(const ompl::base::State *from, const ompl::base::State *to, ompl::control::Control *result,
@@ -78,7 +87,8 @@ namespace kinosteer
             const Pose2 a = poseOf(from), b = poseOf(to);
             if (!isFinite(a) || !isFinite(b))
                 return false;
-            const CarPath path = steering_.solve(a, b).path;
+            std::optional<CarPath> chosen = chooser_ ? chooser_(a, b) : std::nullopt;
+            const CarPath path = chosen ? *chosen : steering_.solve(a, b).path;
             const double empty = kEmptySegment * path.radius;
             for (std::size_t i = 0; i < path.count; ++i)
             {
@@ -105,5 +115,6 @@ namespace kinosteer
     private:
         Steering steering_;
         const CarControlSpace *control_{nullptr};
+        PathChooser chooser_;
     };
 }  // namespace kinosteer

@@ -21,11 +21,14 @@
 
 #include <boost/config.hpp>
 
+#include <atomic>
+
 #include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "kinosteer/collision/CollisionChecker.h"
 #include "kinosteer/collision/PathTraversal.h"
 #include "kinosteer/core/Pose2.h"
 
@@ -80,6 +83,14 @@ namespace kinosteer::plugin
         std::function<std::unique_ptr<collision::PathTraversal>(const ompl::base::State *,
                                                                 const ompl::control::Control *, double)>
             controlTraversal;
+        /// Optional: an obstacle-aware steering propagator for the steered control planners
+        /// (the cars steer along the cheapest collision-free word instead of the shortest
+        /// one). It counts its distance queries into @p queries. Empty: steer() ignores
+        /// obstacles and propagation stops at the first invalid step.
+        std::function<ompl::control::StatePropagatorPtr(ompl::control::SpaceInformation *,
+                                                        std::shared_ptr<const collision::CollisionChecker> checker,
+                                                        std::shared_ptr<std::atomic<std::size_t>> queries)>
+            avoidingPropagator;
         double propagationStep{0.1};
         unsigned int minControlSteps{1};
         unsigned int maxControlSteps{50};
