@@ -35,7 +35,7 @@
 namespace kinosteer::plugin
 {
     /// Bumped whenever this header changes incompatibly; the loader refuses other versions.
-    inline constexpr int kPluginAbi = 2;
+    inline constexpr int kPluginAbi = 3;
 
     /// Typed read access to the config keys of the [problem] section for a plugin. Every
     /// key read counts as used; errors name the config file, line and key.
