@@ -22,7 +22,19 @@ def main(paths):
                   f"{fmt(p['median_time'])} | {fmt(p['median_length_relative'])} | {fmt(p['median_goal_distance'], 4)} |")
 
 
+def overheads(paths):
+    print()
+    print("| config | harness overhead (run wall time beyond the planners' solve time) |")
+    print("|---|---:|")
+    for path in paths:
+        with open(path) as f:
+            s = json.load(f)
+        o = s.get("harness_overhead")
+        print(f"| {s['experiment']} | {'–' if o is None else f'{100 * o:.1f} %'} |")
+
+
 if __name__ == "__main__":
     if len(sys.argv) < 2:
         sys.exit(__doc__)
     main(sys.argv[1:])
+    overheads(sys.argv[1:])

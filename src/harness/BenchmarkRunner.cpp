@@ -700,6 +700,10 @@ namespace kinosteer::harness
             for (unsigned int r = 0; r < pb.runCount; ++r, ++index)
                 if (index % opt.shardCount == opt.shardIndex)
                     jobs.push_back({v, r});
+        result.variants = variants.size();
+        result.jobs = jobs.size();
+        if (opt.checkOnly)
+            return result;
 
         Experiment &e = result.experiment;
         e.name = pb.name;

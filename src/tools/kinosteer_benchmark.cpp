@@ -21,10 +21,11 @@ namespace
 {
     const char *kUsage =
         "usage: kinosteer_benchmark CONFIG.cfg [--output DIR] [--resource-path DIRS] [--plugin-path DIRS]\n"
-        "                           [--run-count N] [--time-limit S] [--seed N] [--shard K/N] [--jobs J] [--quiet]\n"
+        "                           [--run-count N] [--time-limit S] [--seed N] [--shard K/N] [--jobs J] [--quiet] [--check]\n"
         "Runs every [planner] of CONFIG in the sampled and analytical connection modes and writes\n"
         "DIR/<name>.log (OMPL benchmark log), DIR/<name>.paths (the world and best paths, for\n"
-        "kinosteer_report), DIR/report.html and DIR/summary.json.\n";
+        "kinosteer_report), DIR/report.html and DIR/summary.json.\n"
+        "--check validates the config completely (keys, system, planners, world, start, goal) and runs nothing.\n";
 
     [[noreturn]] void usage(const std::string &msg)
     {
@@ -72,6 +73,8 @@ int main(int argc, char **argv)
             opt.seed = number(a, value());
         else if (a == "--jobs")
             opt.jobs = static_cast<unsigned int>(std::max(1L, number(a, value())));
+        else if (a == "--check")
+            opt.checkOnly = true;
         else if (a == "--quiet")
         {
             opt.quiet = true;
@@ -114,6 +117,12 @@ int main(int argc, char **argv)
         BenchmarkResult result = runBenchmark(cfg, opt);
         for (const auto &w : result.warnings)
             std::cerr << "kinosteer_benchmark: warning: " << w << "\n";
+        if (opt.checkOnly)
+        {
+            std::cout << config << ": OK, " << result.variants << " planner variants, " << result.jobs
+                      << " runs\n";
+            return 0;
+        }
         std::error_code ec;
         std::filesystem::create_directories(output, ec);
         if (ec)

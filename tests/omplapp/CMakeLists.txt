@@ -29,3 +29,15 @@ add_test(NAME omplapp_bugtrap_dcar_refused
     -P ${KINOSTEER_CLI_CHECK})
 set_tests_properties(omplapp_bugtrap_dcar_refused PROPERTIES LABELS "harness;omplapp"
   ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+
+# Every shipped config validates completely (keys, system, planners, world, start and goal)
+# without running: a config that would fail before planning fails here.
+file(GLOB _kinosteer_configs CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/configs/*.cfg")
+foreach(_cfg IN LISTS _kinosteer_configs)
+  get_filename_component(_name "${_cfg}" NAME_WE)
+  add_test(NAME config_check_${_name}
+    COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@${_cfg}@@--check@@--resource-path@@${_omplapp}
+      -DEXPECT_RC=0 "-DEXPECT_STDOUT=${_name}.cfg: OK, [1-9][0-9]* planner variants, [1-9][0-9]* runs" -P ${KINOSTEER_CLI_CHECK})
+  set_tests_properties(config_check_${_name} PROPERTIES LABELS "harness"
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+endforeach()

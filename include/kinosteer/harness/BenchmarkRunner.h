@@ -27,6 +27,7 @@ namespace kinosteer::harness
         unsigned int jobs{1};      ///< child processes at once
         bool progress{false};      ///< progress bar on stderr
         bool quiet{false};
+        bool checkOnly{false};     ///< validate everything, run nothing (result.jobs tells what would run)
     };
 
     /// One run's drawing data, for the report (workspace poses along the path).
@@ -59,6 +60,8 @@ namespace kinosteer::harness
         /// what the harness adds, also in the log as the experiment property
         /// "harness overhead REAL".
         double plannerTime{0.0}, runWallTime{0.0};
+        /// The planner variants and runs this shard runs (or would run, with checkOnly).
+        std::size_t variants{0}, jobs{0};
     };
 
     /// Validates @p config completely (keys, system, planners, world, start and goal) and
