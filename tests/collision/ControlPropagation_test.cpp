@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 #include "TestSeed.h"
 #include "WorldFixtures.h"
@@ -306,6 +307,51 @@ TEST(ControlPropagation, SteeringAlongTheCheapestFreeWord)
     std::cout << "[ avoid    ] " << rescued << " pairs whose shortest word collides steered along a free word\n";
     EXPECT_GT(rescued, 5u);
     si->freeControl(c);
+}
+
+TEST(ControlPropagation, ConcurrentPropagationMatchesSerial)
+{
+    // Planners may propagate from several threads: the same steps checked from 4 threads at
+    // once give the serial answers, and the counters add up.
+    std::mt19937_64 rng(test::seed(5303));
+    const test::RefWorld w = test::randomWorld(rng, 22, 12, 12.0);
+    const Footprint f = Footprint::box(1.2, 0.6);
+    CarRig rig(w.world, f, w.bounds, 1.0, 3.0, true);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const std::size_t n = 2000;
+    std::vector<Pose2> starts(n);
+    std::vector<std::array<double, 3>> steps(n);  // v, κ, duration
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        starts[i] = test::randomValidPose(rng, w, f, 11.0);
+        steps[i] = {(unit(rng) < 0.5 ? -1.0 : 1.0) * 3.0, 2 * unit(rng) - 1, 0.1 + 1.4 * unit(rng)};
+    }
+    auto run = [&](std::size_t begin, std::size_t stride, std::vector<char> &flagged) {
+        ob::ScopedState<> a(rig.space), b(rig.space);
+        oc::Control *c = rig.si->allocControl();
+        double *u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
+        for (std::size_t i = begin; i < n; i += stride)
+        {
+            setPose(a.get(), starts[i]);
+            u[0] = steps[i][0];
+            u[1] = steps[i][1];
+            rig.si->getStatePropagator()->propagate(a.get(), c, steps[i][2], b.get());
+            flagged[i] = !isFinite(poseOf(b.get()));
+        }
+        rig.si->freeControl(c);
+    };
+    std::vector<char> serial(n), parallel(n);
+    run(0, 1, serial);
+    const std::size_t serialQueries = rig.continuous->distanceQueries();
+    std::vector<std::thread> threads;
+    for (std::size_t t = 0; t < 4; ++t)
+        threads.emplace_back(run, t, 4, std::ref(parallel));
+    for (auto &t : threads)
+        t.join();
+    EXPECT_EQ(serial, parallel);
+    EXPECT_EQ(rig.continuous->distanceQueries(), 2 * serialQueries);
+    EXPECT_EQ(rig.continuous->checkedSteps(), 2 * n);
+    EXPECT_GT(std::count(serial.begin(), serial.end(), 1), 0);
 }
 
 TEST(ControlPropagation, BadInput)
