@@ -14,6 +14,8 @@ for c in parking_lot open_space narrow_passage_unicycle double_integrator_walls;
 done
 "$bench" "$here/configs/maze_dubins.cfg" --output "$out/maze_dubins" --quiet --jobs 2 \
   --run-count 4 --time-limit 5 --resource-path "$omplapp"
+"$bench" "$here/configs/bugtrap_reeds_shepp.cfg" --output "$out/bugtrap_reeds_shepp" --quiet --jobs 2 \
+  --run-count 4 --time-limit 5 --resource-path "$omplapp"
 for c in Maze_planar BugTrap_planar RandomPolygons_planar Maze_kcar; do
   "$bench" "$omplapp/$c.cfg" --output "$out/omplapp_$c" --quiet --jobs 2 --run-count 4 --time-limit 5
 done

@@ -24,13 +24,14 @@ def main(paths):
 
 def overheads(paths):
     print()
-    print("| config | harness overhead (run wall time beyond the planners' solve time) |")
-    print("|---|---:|")
+    print("| config | harness overhead | tree sizes (getPlannerData), s |")
+    print("|---|---:|---:|")
     for path in paths:
         with open(path) as f:
             s = json.load(f)
         o = s.get("harness_overhead")
-        print(f"| {s['experiment']} | {'–' if o is None else f'{100 * o:.1f} %'} |")
+        d = s.get("planner_data_time")
+        print(f"| {s['experiment']} | {'–' if o is None else f'{100 * o:.1f} %'} | {fmt(d, 2)} |")
 
 
 if __name__ == "__main__":

@@ -30,6 +30,7 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <thread>
 
 #include "kinosteer/Version.h"
@@ -49,6 +50,16 @@ namespace kinosteer::harness
 
     namespace
     {
+        /// mem_limit is an address-space limit (RLIMIT_AS) on each run's process. Under
+        /// AddressSanitizer the process reserves terabytes of address space for its shadow
+        /// memory, so any such limit would fail every allocation: sanitizer builds do not
+        /// enforce mem_limit (and say so).
+#if defined(__SANITIZE_ADDRESS__)
+        constexpr bool kEnforceMemoryLimit = false;
+#else
+        constexpr bool kEnforceMemoryLimit = true;
+#endif
+
         /// [problem] keys the harness reads itself (the system's plugin reads its own).
         const std::vector<std::string> kProblemKeys = {
             "name",         "system",       "control",      "robot",        "world",        "world.primitives",
@@ -166,6 +177,7 @@ namespace kinosteer::harness
             std::vector<std::vector<std::string>> progress;
             std::vector<std::array<double, 3>> poses;
             std::string error;  ///< what the run threw, if it did
+            double plannerDataTime{0.0};  ///< getPlannerData() for the tree size, seconds
             bool ok{false};
         };
 
@@ -203,7 +215,7 @@ namespace kinosteer::harness
             auto since = [](std::chrono::steady_clock::time_point t) {
                 return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
             };
-            if (pb.memLimit > 0)
+            if (pb.memLimit > 0 && kEnforceMemoryLimit)
             {
                 struct rlimit rl;
                 rl.rlim_cur = rl.rlim_max = static_cast<rlim_t>(pb.memLimit * 1024.0 * 1024.0);
@@ -328,9 +340,21 @@ namespace kinosteer::harness
                 sendLine(fd, "colliding steps INTEGER\t" + std::to_string(continuousSteps->collidingSteps()));
             sendLine(fd, "seed INTEGER\t" + std::to_string(seed));
             const auto tData = std::chrono::steady_clock::now();
-            ob::PlannerData data(si);
-            planner->getPlannerData(data);
-            sendLine(fd, "graph states INTEGER\t" + std::to_string(data.numVertices()));
+            // The tree or roadmap size. A planner that reports it as a progress property
+            // (PRM's "milestone count") is asked directly: copying a large roadmap into
+            // PlannerData costs ~0.1 s per 10⁴ milestones, more than many whole runs.
+            const auto &props = planner->getPlannerProgressProperties();
+            const auto milestones = props.find("milestone count INTEGER");
+            if (milestones != props.end())
+                sendLine(fd, "graph states INTEGER\t" + milestones->second());
+            else
+            {
+                ob::PlannerData data(si);
+                planner->getPlannerData(data);
+                sendLine(fd, "graph states INTEGER\t" + std::to_string(data.numVertices()));
+            }
+            const double dataTime = since(tData);
+            sendLine(fd, "planner data time\t" + fmt(dataTime));
             if (haveSolution)
             {
                 sendLine(fd, "approximate solution BOOLEAN\t" + std::string(exact ? "0" : "1"));
@@ -356,7 +380,12 @@ namespace kinosteer::harness
                     duration = pc.length();  // PathControl::length() is the total duration
                     cost = duration;
                     last = pc.getStates().back();
-                    pc.interpolate();  // the propagated states, one per step (not steering curves)
+                    // The propagated states, one per step (not steering curves). The planner is
+                    // done: the path's steps were checked when they were planned, so they are
+                    // replayed without the continuous check.
+                    if (continuousSteps)
+                        csi->setStatePropagator(continuousSteps->inner());
+                    pc.interpolate();
                     og::PathGeometric geo = pc.asGeometric();
                     for (std::size_t i = 0; i < geo.getStateCount(); ++i)
                     {
@@ -383,7 +412,8 @@ namespace kinosteer::harness
             sendLine(fd, "end\t1");
             if (profile)
                 std::cerr << "profile " << v.label << ": setup " << setupTime << " s, solve " << elapsed
-                          << " s, planner data + path + report " << since(tData) << " s\n";
+                          << " s, planner data " << dataTime << " s, path + report " << since(tData) - dataTime
+                          << " s\n";
             // The result is out: leave without tearing the planner's data structures down
             // (freeing a large tree would only add to the measured overhead).
             close(fd);
@@ -419,6 +449,8 @@ namespace kinosteer::harness
                     r.ok = true;
                 else if (k == "error")
                     r.error = v;
+                else if (k == "planner data time")
+                    r.plannerDataTime = std::atof(v.c_str());
                 else
                     r.props[k] = v;
             }
@@ -541,6 +573,8 @@ namespace kinosteer::harness
             pb.memLimit = cfg.number("benchmark", "mem_limit", 0.0);
             if (pb.memLimit < 0)
                 throw ConfigError(cfg.where(*cfg.find("benchmark", "mem_limit")) + ": mem_limit must be >= 0 (MB)");
+            if (pb.memLimit > 0 && !kEnforceMemoryLimit)
+                warnings.push_back("mem_limit is not enforced in this AddressSanitizer build");
             pb.runCount = static_cast<unsigned int>(cfg.integer("benchmark", "run_count", 10));
             if (opt.runCount >= 0)
                 pb.runCount = static_cast<unsigned int>(opt.runCount);
@@ -756,7 +790,7 @@ namespace kinosteer::harness
         std::vector<Child> running;
         std::size_t next = 0, finished = 0;
         const auto t0 = std::chrono::steady_clock::now();
-        double plannerTime = 0.0, runWallTime = 0.0;  // Σ solve() time, Σ wall time of the runs
+        double plannerTime = 0.0, runWallTime = 0.0, dataTime = 0.0;  // Σ solve(), Σ run wall, Σ getPlannerData
         auto reap = [&](Child &c, bool killed) {
             int status = 0;
             waitpid(c.pid, &status, 0);
@@ -765,6 +799,7 @@ namespace kinosteer::harness
             {
                 runWallTime += std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
                 plannerTime += std::atof(r.props["time REAL"].c_str());
+                dataTime += r.plannerDataTime;
             }
             const std::string &label = variants[c.job.variant].label;
             r.props["seed INTEGER"] = std::to_string(runSeed(pb.seed, label, c.job.run));
@@ -817,9 +852,18 @@ namespace kinosteer::harness
                         childRun(pb, variants[job.variant], variantParams[job.variant],
                                  runSeed(pb.seed, variants[job.variant].label, job.run), fds[1]);
                     }
+                    catch (const std::bad_alloc &)
+                    {
+                        sendLine(fds[1], "error\tran out of memory" +
+                                             (pb.memLimit > 0 ? " (mem_limit = " + fmt(pb.memLimit) + " MB)"
+                                                              : std::string()));
+                        _exit(3);
+                    }
                     catch (const std::exception &ex)
                     {
                         std::string what = ex.what();
+                        if (pb.memLimit > 0 && dynamic_cast<const std::system_error *>(&ex))
+                            what += " (under mem_limit = " + fmt(pb.memLimit) + " MB)";
                         std::replace(what.begin(), what.end(), '\n', ' ');
                         sendLine(fds[1], "error\t" + what);
                         _exit(3);
@@ -876,8 +920,10 @@ namespace kinosteer::harness
         // setup, measuring and reporting the path (the wall time of a run beyond its solve()).
         result.plannerTime = plannerTime;
         result.runWallTime = runWallTime;
+        result.plannerDataTime = dataTime;
         if (plannerTime > 0.0)
-            e.properties["harness overhead REAL"] = fmt((runWallTime - plannerTime) / plannerTime);
+            e.properties["harness overhead REAL"] = fmt((runWallTime - plannerTime - dataTime) / plannerTime);
+        e.properties["planner data time REAL"] = fmt(dataTime);
 
         // Into the log, runs in run order; the best solved path of each planner for the report.
         for (std::size_t v = 0; v < variants.size(); ++v)

@@ -225,8 +225,12 @@ namespace kinosteer::harness
                  << ",\"run_count\":" << e.runCount << ",\"best_known_length\":" << jsonNum(bestKnown);
             // What the harness added to the planners' own time (absent in logs of other tools).
             const auto overhead = e.properties.find("harness overhead REAL");
-            json << ",\"harness_overhead\":"
-                 << (overhead == e.properties.end() ? std::string("null") : jsonNum(std::strtod(overhead->second.c_str(), nullptr)))
+            const auto dataTime = e.properties.find("planner data time REAL");
+            auto prop = [&](std::map<std::string, std::string>::const_iterator it) {
+                return it == e.properties.end() ? std::string("null")
+                                                : jsonNum(std::strtod(it->second.c_str(), nullptr));
+            };
+            json << ",\"harness_overhead\":" << prop(overhead) << ",\"planner_data_time\":" << prop(dataTime)
                  << ",\"planners\":[";
             for (std::size_t i = 0; i < sums.size(); ++i)
             {

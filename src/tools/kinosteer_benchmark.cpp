@@ -140,9 +140,10 @@ int main(int argc, char **argv)
                   << "\nsummary: " << output << "/summary.json\n";
         if (result.plannerTime > 0.0)
             std::cout << "time:    planners " << std::fixed << std::setprecision(2) << result.plannerTime
-                      << " s, runs " << result.runWallTime << " s (harness overhead "
-                      << std::setprecision(1) << 100.0 * (result.runWallTime - result.plannerTime) / result.plannerTime
-                      << " %)\n";
+                      << " s, runs " << result.runWallTime << " s, of which tree sizes (getPlannerData) "
+                      << result.plannerDataTime << " s: harness overhead " << std::setprecision(1)
+                      << 100.0 * (result.runWallTime - result.plannerTime - result.plannerDataTime) / result.plannerTime
+                      << " %\n";
         return 0;
     }
     catch (const std::exception &e)

@@ -86,3 +86,12 @@ if(TARGET kinosteer_benchmark AND TARGET kinosteer_report)
   set_tests_properties(harness_double_integrator PROPERTIES LABELS harness TIMEOUT 300
     ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 endif()
+
+# Sanitizer builds cannot enforce an address-space limit (see BenchmarkRunner.cpp).
+if(TARGET kinosteer_benchmark AND NOT KINOSTEER_SANITIZE)
+  add_test(NAME harness_memory_limit_recorded
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DBASE=${_tiny}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/memory_limit -P ${CMAKE_CURRENT_SOURCE_DIR}/memory_limit.cmake)
+  set_tests_properties(harness_memory_limit_recorded PROPERTIES LABELS harness
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+endif()

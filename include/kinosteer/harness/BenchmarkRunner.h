@@ -55,11 +55,13 @@ namespace kinosteer::harness
         ProblemDrawing drawing;
         std::vector<RunPath> paths;  ///< the best solved path of each planner (for the report)
         std::vector<std::string> warnings;
-        /// Σ of the planners' solve() times and Σ of the wall times of the same runs (child
-        /// process start to its result read): (runWallTime − plannerTime) / plannerTime is
-        /// what the harness adds, also in the log as the experiment property
-        /// "harness overhead REAL".
-        double plannerTime{0.0}, runWallTime{0.0};
+        /// Σ of the planners' solve() times, Σ of the wall times of the same runs (child
+        /// process start to its result read), and Σ of the time spent in getPlannerData()
+        /// for the tree size (which OMPL's own Benchmark spends too, and which grows with the
+        /// tree: ~0.5 s for a 4 s control EST run). (runWallTime − plannerTime −
+        /// plannerDataTime) / plannerTime is what the harness adds, also in the log as the
+        /// experiment property "harness overhead REAL" (and "planner data time REAL").
+        double plannerTime{0.0}, runWallTime{0.0}, plannerDataTime{0.0};
         /// The planner variants and runs this shard runs (or would run, with checkOnly).
         std::size_t variants{0}, jobs{0};
     };
