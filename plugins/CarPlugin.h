@@ -25,13 +25,7 @@ namespace kinosteer::plugins
                 {"max_control_steps", "maximum control duration in steps (default 50)"}};
     }
 
-    inline double positiveKey(const plugin::Keys &keys, const std::string &key, double fallback)
-    {
-        const double v = keys.number(key, fallback);
-        if (!(v > 0.0))
-            keys.fail(key, "must be > 0, got " + std::to_string(v));
-        return v;
-    }
+    using plugin::positiveNumber;
 
     /// Fills the parts of a car setup that do not depend on Dubins vs Reeds–Shepp.
     template <class Space, class Propagator>
@@ -40,7 +34,7 @@ namespace kinosteer::plugins
                                  std::function<std::shared_ptr<Propagator>(ompl::control::SpaceInformation *)> prop)
     {
         const double rho = space->turningRadius();
-        const double speed = positiveKey(keys, "speed", 1.0);
+        const double speed = positiveNumber(keys, "speed", 1.0);
         space->setBounds(bounds);
         plugin::SystemSetup s;
         s.steeringSpace = space;
@@ -64,12 +58,10 @@ namespace kinosteer::plugins
             const double *u = c->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
             return std::make_unique<collision::TwistTraversal>(poseOf(st), u[0], u[0] * u[1], duration);
         };
-        const double alternatives = keys.number("alternative_words", 0.0);
-        if (!(alternatives >= 0.0) || alternatives != std::floor(alternatives) || alternatives > 1000.0)
-            keys.fail("alternative_words", "must be a whole number in [0, 1000], got " + std::to_string(alternatives));
-        if (alternatives > 0.0)
+        const unsigned int alternatives = plugin::wholeNumber(keys, "alternative_words", 0, 0, 1000);
+        if (alternatives > 0)
         {
-            const std::size_t words = static_cast<std::size_t>(alternatives) + 1;
+            const std::size_t words = alternatives + 1;
             s.avoidingPropagator = [prop, words](ompl::control::SpaceInformation *si,
                                                  std::shared_ptr<const collision::CollisionChecker> checker,
                                                  std::shared_ptr<std::atomic<std::size_t>> queries)
@@ -91,11 +83,7 @@ namespace kinosteer::plugins
                 return p;
             };
         }
-        s.propagationStep = positiveKey(keys, "propagation_step", 0.1);
-        s.minControlSteps = static_cast<unsigned int>(positiveKey(keys, "min_control_steps", 1));
-        s.maxControlSteps = static_cast<unsigned int>(positiveKey(keys, "max_control_steps", 50));
-        if (s.maxControlSteps < s.minControlSteps)
-            keys.fail("max_control_steps", "must be >= min_control_steps");
+        plugin::readPropagationKeys(keys, s);
         s.pose = [](const ompl::base::State *st) { return poseOf(st); };
         s.setPose = [](ompl::base::State *st, const Pose2 &p) { kinosteer::setPose(st, p); };
         s.symmetric = space->hasSymmetricDistance();

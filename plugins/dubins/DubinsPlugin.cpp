@@ -18,7 +18,7 @@ namespace kinosteer::plugins
         std::vector<plugin::KeyDoc> keys() const override { return carKeys(); }
         plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
         {
-            const double rho = positiveKey(keys, "turningradius", 1.0);
+            const double rho = positiveNumber(keys, "turningradius", 1.0);
             auto space = std::make_shared<DubinsStateSpace>(rho);
             return carSetup<DubinsStateSpace, DubinsPropagator>(
                 keys, bounds, space, false, [rho](ompl::control::SpaceInformation *si) {

@@ -152,17 +152,9 @@ namespace kinosteer::plugins
 
         plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
         {
-            auto positive = [&](const char *k, double fallback) {
-                const double v = keys.number(k, fallback);
-                if (!(v > 0.0) || !std::isfinite(v))
-                    keys.fail(k, "must be a finite number > 0, got " + std::to_string(v));
-                return v;
-            };
+            auto positive = [&](const char *k, double fallback) { return plugin::positiveNumber(keys, k, fallback); };
             auto wholeSteps = [&](const char *k, double fallback) {
-                const double v = keys.number(k, fallback);
-                if (!(v >= 1.0) || v != std::floor(v) || v > 1e6)
-                    keys.fail(k, "must be a whole number of steps in [1, 1000000], got " + std::to_string(v));
-                return static_cast<unsigned int>(v);
+                return plugin::wholeNumber(keys, k, fallback, 1, 1000000);
             };
 
             DoubleIntegratorLimits<kAxes> limits;
@@ -212,12 +204,7 @@ namespace kinosteer::plugins
                     c->as<ompl::control::RealVectorControlSpace::ControlType>()->values);
                 return stepTraversal(vectorOf(st), a, duration);
             };
-            s.propagationStep = positive("propagation_step", 0.1);
-            s.minControlSteps = wholeSteps("min_control_steps", 1);
-            s.maxControlSteps = wholeSteps("max_control_steps", 50);
-            if (s.maxControlSteps < s.minControlSteps)
-                keys.fail("max_control_steps", "must be >= min_control_steps (" + std::to_string(s.minControlSteps) +
-                                                   "), got " + std::to_string(s.maxControlSteps));
+            plugin::readPropagationKeys(keys, s);
             const double vBound = limits.vMax * (1.0 + kSpeedSlack);
             s.pose = [vBound](const ompl::base::State *st) {
                 const Vector x = vectorOf(st);

@@ -24,7 +24,7 @@ namespace kinosteer::plugins
         }
         plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
         {
-            const double rho = positiveKey(keys, "turningradius", 1.0);
+            const double rho = positiveNumber(keys, "turningradius", 1.0);
             ReedsSheppCost cost;
             cost.reverseWeight = keys.number("reverse_weight", 1.0);
             cost.cuspCost = keys.number("cusp_cost", 0.0);

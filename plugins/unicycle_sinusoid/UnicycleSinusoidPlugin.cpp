@@ -30,12 +30,7 @@ namespace kinosteer::plugins
         }
         plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
         {
-            auto positive = [&](const char *k, double fallback) {
-                const double v = keys.number(k, fallback);
-                if (!(v > 0.0))
-                    keys.fail(k, "must be > 0, got " + std::to_string(v));
-                return v;
-            };
+            auto positive = [&](const char *k, double fallback) { return plugin::positiveNumber(keys, k, fallback); };
             const double vMax = positive("v_max", 1.0), omegaMax = positive("omega_max", 1.0);
             auto space = std::make_shared<UnicycleSinusoidStateSpace>(vMax, omegaMax);
             space->setBounds(bounds);
@@ -74,9 +69,7 @@ namespace kinosteer::plugins
                 return std::make_unique<collision::FunctionTraversal>(
                     duration, [p, u, start](double t) { return p->propagatePose(start, *u, t); }, vMax, omegaMax);
             };
-            s.propagationStep = positive("propagation_step", 0.1);
-            s.minControlSteps = static_cast<unsigned int>(positive("min_control_steps", 1));
-            s.maxControlSteps = static_cast<unsigned int>(positive("max_control_steps", 50));
+            plugin::readPropagationKeys(keys, s);
             s.pose = [](const ompl::base::State *st) { return poseOf(st); };
             s.setPose = [](ompl::base::State *st, const Pose2 &p) { kinosteer::setPose(st, p); };
             s.symmetric = false;

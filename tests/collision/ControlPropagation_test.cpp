@@ -206,16 +206,8 @@ TEST(ControlPropagation, ControlRrtSolutionNeverCutsAWall)
     test::RefWorld ref;
     ref.bounds = {-10, -6, 10, 6};
     ref.world.setBounds(ref.bounds);
-    for (const test::ref::Rect &r : {test::ref::Rect{-4.0, -1.5, 0.025, 4.5, 0.0}, test::ref::Rect{0.0, 1.5, 0.025, 4.5, 0.0},
-                                     test::ref::Rect{4.0, -1.5, 0.025, 4.5, 0.0}})
-    {
-        ref.world.addBox(r.cx, r.cy, 2 * r.hl, 2 * r.hw, r.yaw);
-        ref.rects.push_back(r);
-        ref.centres.push_back({r.cx, r.cy});
-        ref.radii.push_back(std::hypot(r.hl, r.hw));
-        ref.isDisc.push_back(false);
-        ref.index.push_back(ref.rects.size() - 1);
-    }
+    for (double x : {-4.0, 0.0, 4.0})
+        test::addRect(ref, test::ref::Rect{x, x == 0.0 ? 1.5 : -1.5, 0.025, 4.5, 0.0});
     const World &w = ref.world;
     const Footprint f = Footprint::box(0.6, 0.3);
     for (int attempt = 0; attempt < 3; ++attempt)

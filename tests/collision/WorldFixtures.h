@@ -31,6 +31,17 @@ namespace kinosteer::test
 
     /// @p nRects rectangles (half of them axis-aligned: the case libccd gets wrong) and
     /// @p nDiscs discs in [−half, half]².
+    /// Adds a rectangle to both the world and its exact reference.
+    inline void addRect(RefWorld &w, const ref::Rect &r)
+    {
+        w.world.addBox(r.cx, r.cy, 2 * r.hl, 2 * r.hw, r.yaw);
+        w.rects.push_back(r);
+        w.centres.push_back({r.cx, r.cy});
+        w.radii.push_back(std::hypot(r.hl, r.hw));
+        w.isDisc.push_back(false);
+        w.index.push_back(w.rects.size() - 1);
+    }
+
     inline RefWorld randomWorld(std::mt19937_64 &rng, int nRects, int nDiscs, double half)
     {
         RefWorld w;
@@ -39,13 +50,7 @@ namespace kinosteer::test
         std::uniform_real_distribution<double> pos(-half, half), ext(0.2, 2.5), ang(-kPi, kPi), rad(0.15, 1.5);
         for (int i = 0; i < nRects; ++i)
         {
-            ref::Rect r{pos(rng), pos(rng), 0.5 * ext(rng), 0.5 * ext(rng), i % 2 == 0 ? 0.0 : ang(rng)};
-            w.world.addBox(r.cx, r.cy, 2 * r.hl, 2 * r.hw, r.yaw);
-            w.rects.push_back(r);
-            w.centres.push_back({r.cx, r.cy});
-            w.radii.push_back(std::hypot(r.hl, r.hw));
-            w.isDisc.push_back(false);
-            w.index.push_back(w.rects.size() - 1);
+            addRect(w, ref::Rect{pos(rng), pos(rng), 0.5 * ext(rng), 0.5 * ext(rng), i % 2 == 0 ? 0.0 : ang(rng)});
         }
         for (int i = 0; i < nDiscs; ++i)
         {

@@ -21,7 +21,7 @@ if(TARGET kinosteer_benchmark)
   kinosteer_harness_case(start_in_collision "start.x = -5" "start.x = 0" 1 "case.cfg:8: the start .* is in collision")
   kinosteer_harness_case(goal_out_of_bounds "goal.x = 5" "goal.x = 50" 1 "case.cfg:11: the goal .* is in collision or outside the volume")
   kinosteer_harness_case(missing_mesh "world.primitives = box 0 -3 1 6; box 0 5 1 2" "world = no_such_world.dae" 1 "no_such_world.dae")
-  kinosteer_harness_case(negative_radius "turningradius = 1.0" "turningradius = -1" 1 "case.cfg:5: key 'turningradius' must be > 0")
+  kinosteer_harness_case(negative_radius "turningradius = 1.0" "turningradius = -1" 1 "case.cfg:5: key 'turningradius' must be a finite number > 0, got -1")
   kinosteer_harness_case(dynamic_car "system = dubins" "control = dynamic_car" 1 "control = dynamic_car is an OMPL.app system Kinosteer does not support")
   kinosteer_harness_case(bad_mode "seed = 3" "seed = 3\nconnections = sampled,magic" 1 "unknown connection mode 'magic'")
   add_test(NAME harness_missing_config COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@/nonexistent/x.cfg

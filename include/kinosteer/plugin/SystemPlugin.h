@@ -22,6 +22,7 @@
 #include <boost/config.hpp>
 
 #include <atomic>
+#include <cmath>
 
 #include <functional>
 #include <memory>
@@ -105,6 +106,45 @@ namespace kinosteer::plugin
         /// without a driving direction (the rigid body, the double integrator).
         bool drivesAlongHeading{true};
     };
+
+    /// keys.number(@p key, @p fallback), which must be finite and > 0 (else Keys::fail).
+    inline double positiveNumber(const Keys &keys, const std::string &key, double fallback)
+    {
+        const double v = keys.number(key, fallback);
+        if (!(v > 0.0) || !std::isfinite(v))
+            keys.fail(key, "must be a finite number > 0, got " + std::to_string(v));
+        return v;
+    }
+
+    /// keys.number(@p key, @p fallback), which must be a whole number in [@p low, @p high].
+    inline unsigned int wholeNumber(const Keys &keys, const std::string &key, double fallback, unsigned int low,
+                                    unsigned int high)
+    {
+        const double v = keys.number(key, fallback);
+        if (!(v >= low && v <= high) || v != std::floor(v))
+            keys.fail(key, "must be a whole number in [" + std::to_string(low) + ", " + std::to_string(high) +
+                               "], got " + std::to_string(v));
+        return static_cast<unsigned int>(v);
+    }
+
+    /// The keys of every system with controls: propagation_step, min_control_steps,
+    /// max_control_steps.
+    inline std::vector<std::string> propagationKeyNames()
+    {
+        return {"propagation_step", "min_control_steps", "max_control_steps"};
+    }
+
+    /// Reads propagation_step (s, default 0.1) and min/max_control_steps (whole steps,
+    /// defaults 1 and 50, min ≤ max) into @p setup.
+    inline void readPropagationKeys(const Keys &keys, SystemSetup &setup)
+    {
+        setup.propagationStep = positiveNumber(keys, "propagation_step", 0.1);
+        setup.minControlSteps = wholeNumber(keys, "min_control_steps", 1, 1, 1000000);
+        setup.maxControlSteps = wholeNumber(keys, "max_control_steps", 50, 1, 1000000);
+        if (setup.maxControlSteps < setup.minControlSteps)
+            keys.fail("max_control_steps", "must be >= min_control_steps (" + std::to_string(setup.minControlSteps) +
+                                               "), got " + std::to_string(setup.maxControlSteps));
+    }
 
     /// The same propagation without steering: what the sampled connection mode plans with.
     inline ompl::control::StatePropagatorPtr withoutSteering(ompl::control::SpaceInformation *si,
