@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "Command.h"
+#include "kinosteer/core/Parse.h"
 
 namespace kinosteer::cli
 {
@@ -27,13 +28,12 @@ namespace kinosteer::cli
             std::istringstream tokens(rowText);
             while (tokens >> token)
             {
-                const char *begin = token.c_str();
-                char *end = nullptr;
-                const double v = std::strtod(begin, &end);
-                if (end == begin || *end != '\0')
+                double v = 0.0;
+                const ParsedNumber parsed = parseDouble(token, v);
+                if (parsed == ParsedNumber::NotANumber)
                     throw UsageError(what + ": '" + token + "' in row " + std::to_string(rowIndex) +
                                      " is not a number (matrix '" + text + "')");
-                if (!std::isfinite(v))
+                if (parsed == ParsedNumber::NotFinite)
                     throw UsageError(what + ": '" + token + "' in row " + std::to_string(rowIndex) +
                                      " is not finite (matrix '" + text + "')");
                 row.push_back(v);

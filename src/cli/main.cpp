@@ -8,6 +8,7 @@
 
 #include "Command.h"
 #include "kinosteer/Version.h"
+#include "kinosteer/core/Parse.h"
 
 namespace kinosteer::cli
 {
@@ -25,13 +26,11 @@ namespace kinosteer::cli
 
     double parseNumber(const std::string &text, const std::string &what)
     {
-        const char *begin = text.c_str();
-        char *end = nullptr;
-        errno = 0;
-        const double v = std::strtod(begin, &end);
-        if (text.empty() || end == begin || *end != '\0' || errno == ERANGE)
+        double v = 0.0;
+        const ParsedNumber parsed = parseDouble(text, v);
+        if (parsed == ParsedNumber::NotANumber)
             throw UsageError(what + ": '" + text + "' is not a number");
-        if (!std::isfinite(v))
+        if (parsed == ParsedNumber::NotFinite)
             throw UsageError(what + ": '" + text + "' is not finite");
         return v;
     }

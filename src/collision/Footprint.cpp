@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "kinosteer/collision/MeshImport.h"
+#include "kinosteer/core/Parse.h"
 
 namespace kinosteer::collision
 {
@@ -116,19 +117,11 @@ namespace kinosteer::collision
         std::string tok;
         while (in >> tok)
         {
-            std::size_t used = 0;
             double d = 0.0;
-            try
-            {
-                d = std::stod(tok, &used);
-            }
-            catch (const std::exception &)
-            {
-                used = 0;
-            }
-            if (used != tok.size())
+            const ParsedNumber parsed = parseDouble(tok, d);
+            if (parsed == ParsedNumber::NotANumber)
                 throw GeometryError("footprint '" + text + "': '" + tok + "' is not a number");
-            if (!std::isfinite(d))
+            if (parsed == ParsedNumber::NotFinite)
                 throw GeometryError("footprint '" + text + "': non-finite number '" + tok + "'");
             v.push_back(d);
         }

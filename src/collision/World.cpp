@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "kinosteer/collision/MeshImport.h"
+#include "kinosteer/core/Parse.h"
 
 namespace kinosteer::collision
 {
@@ -262,19 +263,11 @@ namespace kinosteer::collision
                 std::string tok;
                 while (ls >> tok)
                 {
-                    std::size_t used = 0;
                     double d = 0.0;
-                    try
-                    {
-                        d = std::stod(tok, &used);
-                    }
-                    catch (const std::exception &)
-                    {
-                        used = 0;
-                    }
-                    if (used != tok.size())
+                    const ParsedNumber parsed = parseDouble(tok, d);
+                    if (parsed == ParsedNumber::NotANumber)
                         throw GeometryError(where + ": '" + tok + "' is not a number in '" + kw + "'");
-                    if (!std::isfinite(d))
+                    if (parsed == ParsedNumber::NotFinite)
                         throw GeometryError(where + ": non-finite number '" + tok + "' in '" + kw + "'");
                     v.push_back(d);
                 }

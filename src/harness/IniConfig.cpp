@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "kinosteer/core/Parse.h"
+
 namespace kinosteer::harness
 {
     namespace
@@ -127,13 +129,11 @@ namespace kinosteer::harness
     {
         const std::string text = requireString(section, key);
         const IniEntry *e = find(section, key);
-        const char *b = text.c_str();
-        char *end = nullptr;
-        errno = 0;
-        const double v = std::strtod(b, &end);
-        if (text.empty() || end == b || *end != '\0' || errno == ERANGE)
+        double v = 0.0;
+        const ParsedNumber parsed = parseDouble(text, v);
+        if (parsed == ParsedNumber::NotANumber)
             throw ConfigError(where(*e) + ": key '" + key + "': '" + text + "' is not a number");
-        if (!std::isfinite(v))
+        if (parsed == ParsedNumber::NotFinite)
             throw ConfigError(where(*e) + ": key '" + key + "': '" + text + "' is not finite");
         return v;
     }
