@@ -1,5 +1,7 @@
 // Collision checking side by side: nanoseconds per state check (exact and FCL-GJK narrow
-// phases), and per motion the continuous validator against OMPL's DiscreteMotionValidator
+// phases) and per swept-region query, and per motion the continuous validator (exact sweeps
+// by default; the hull-only variants and the previous advancement-only algorithm for
+// comparison) against OMPL's DiscreteMotionValidator
 // at its default resolution, on the same worlds and the same Dubins motions, with the
 // collisions each misses against a dense (1 mm) ground truth.
 //
@@ -52,7 +54,6 @@ namespace
         std::shared_ptr<DubinsStateSpace> space;
         ob::SpaceInformationPtr si;
         std::shared_ptr<CountingValidityChecker> svc;
-        std::shared_ptr<ContinuousMotionValidator> continuous;
         std::shared_ptr<ob::DiscreteMotionValidator> discrete;
         // the same validator at a fine 5 cm resolution, for context
         std::shared_ptr<DubinsStateSpace> fineSpace;
@@ -95,7 +96,6 @@ namespace
         s.svc = std::make_shared<CountingValidityChecker>(s.si, s.checker);
         s.si->setStateValidityChecker(s.svc);
         s.si->setup();  // OMPL defaults: longest valid segment = 1 % of the maximum extent
-        s.continuous = std::make_shared<ContinuousMotionValidator>(s.si, s.checker);
         s.discrete = std::make_shared<ob::DiscreteMotionValidator>(s.si);
         s.fineSpace = std::make_shared<DubinsStateSpace>(rho);
         s.fineSpace->setBounds(rb);
@@ -234,20 +234,86 @@ namespace
         state.counters["false_beyond_margin"] = static_cast<double>(falseBeyond);
     }
 
+    const char *pieceTestName(PieceTest t)
+    {
+        switch (t)
+        {
+            case PieceTest::Sweep:
+                return "exact sweeps";
+            case PieceTest::HullThenAdvancement:
+                return "hull, then advancement";
+            case PieceTest::HullSplit:
+                return "hull, split, then advancement";
+            case PieceTest::Advancement:
+                return "advancement only (before)";
+        }
+        return "?";
+    }
+
+    /// The continuous validator; range(1) selects the PieceTest (0 = Sweep, the default).
     void BM_MotionContinuous(benchmark::State &state)
     {
         Scene &s = scene(static_cast<int>(state.range(0)));
-        s.continuous->resetCounters();
+        const auto test = static_cast<PieceTest>(state.range(1));
+        const auto mv = std::make_shared<ContinuousMotionValidator>(s.si, s.checker, kDefaultContactMargin, test);
         std::size_t i = 0, n = 0;
         for (auto _ : state)
         {
             const auto &m = s.motions[i++ % s.motions.size()];
-            benchmark::DoNotOptimize(s.continuous->checkMotion(m.first, m.second));
+            benchmark::DoNotOptimize(mv->checkMotion(m.first, m.second));
             ++n;
         }
-        state.counters["queries_per_motion"] = static_cast<double>(s.continuous->distanceQueries()) / n;
-        accuracy(s, [&](auto a, auto b) { return s.continuous->checkMotion(a, b); }, state);
-        state.SetLabel(s.name + " continuous");
+        // queries: sweeps and distance queries together; also separately
+        state.counters["queries_per_motion"] = static_cast<double>(mv->queries()) / n;
+        state.counters["sweeps_per_motion"] = static_cast<double>(mv->sweepQueries()) / n;
+        state.counters["distance_per_motion"] = static_cast<double>(mv->distanceQueries()) / n;
+        accuracy(s, [&](auto a, auto b) { return mv->checkMotion(a, b); }, state);
+        state.SetLabel(s.name + " continuous, " + pieceTestName(test));
+    }
+
+    /// The same validator through the lastValid overload (forward order).
+    void BM_MotionContinuousForward(benchmark::State &state)
+    {
+        Scene &s = scene(static_cast<int>(state.range(0)));
+        const auto test = static_cast<PieceTest>(state.range(1));
+        const auto mv = std::make_shared<ContinuousMotionValidator>(s.si, s.checker, kDefaultContactMargin, test);
+        std::pair<ob::State *, double> last{nullptr, 0.0};
+        std::size_t i = 0, n = 0;
+        for (auto _ : state)
+        {
+            const auto &m = s.motions[i++ % s.motions.size()];
+            benchmark::DoNotOptimize(mv->checkMotion(m.first, m.second, last));
+            ++n;
+        }
+        state.counters["queries_per_motion"] = static_cast<double>(mv->queries()) / n;
+        state.counters["sweeps_per_motion"] = static_cast<double>(mv->sweepQueries()) / n;
+        state.counters["distance_per_motion"] = static_cast<double>(mv->distanceQueries()) / n;
+        accuracy(s, [&](auto a, auto b) { return mv->checkMotion(a, b, last); }, state);
+        state.SetLabel(s.name + " continuous forward (lastValid), " + pieceTestName(test));
+    }
+
+    void BM_Sweep(benchmark::State &state)
+    {
+        // one swept-region query of a straight or an arc piece of the motions
+        Scene &s = scene(static_cast<int>(state.range(0)));
+        static std::vector<RigidSweep2> pieces[2];
+        auto &p = pieces[state.range(0)];
+        if (p.empty())
+            for (const auto &m : s.motions)
+            {
+                const Pose2 a = poseOf(m.first);
+                const CarPathTraversal tr(a, s.space->path(m.first, m.second).path);
+                for (double t = 0.0; t < tr.duration();)
+                {
+                    const auto w = tr.twistPiece(t);
+                    p.push_back(RigidSweep2{tr.pose(t), w->vx, w->vy, w->omega, std::min(w->end, tr.duration()) - t});
+                    t = w->end;
+                }
+            }
+        std::size_t i = 0;
+        for (auto _ : state)
+            benchmark::DoNotOptimize(s.checker->sweep(p[i++ % p.size()], kDefaultContactMargin));
+        state.SetLabel(s.name + " sweep of one path piece");
     }
 
     void BM_MotionDiscreteOmpl(benchmark::State &state)
@@ -287,7 +353,9 @@ namespace
 BENCHMARK(BM_IsValid)->Arg(0)->Arg(1);
 BENCHMARK(BM_Clearance)->Arg(0)->Arg(1);
 BENCHMARK(BM_ClearanceFclGjk)->Arg(0)->Arg(1);
-BENCHMARK(BM_MotionContinuous)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Sweep)->Arg(0)->Arg(1);
+BENCHMARK(BM_MotionContinuous)->ArgsProduct({{0, 1}, {0, 1, 2, 3}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MotionContinuousForward)->ArgsProduct({{0, 1}, {0, 3}})->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MotionDiscreteOmpl)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MotionDiscreteOmplFine)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 

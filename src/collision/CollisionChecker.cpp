@@ -12,6 +12,8 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace kinosteer::collision
@@ -82,6 +84,9 @@ namespace kinosteer::collision
         struct RobotQuery
         {
             std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;
+            // the axis-aligned query box of swept-region queries (resized per query)
+            std::shared_ptr<fcl::Boxd> sweepBox;
+            std::unique_ptr<fcl::CollisionObjectd> sweepObject;
         };
 
         /// What a broadphase query needs to test pairs: the world's planar shapes, the robot
@@ -166,6 +171,45 @@ namespace kinosteer::collision
             }
             d->minDistance = std::min(d->minDistance, pair);
             dist = std::max(d->minDistance, kTinyPositive);
+            return false;
+        }
+        /// A swept-region query: the footprint parts (robot frame), the points of their swept
+        /// hulls (world; the hulls themselves are built at the first candidate obstacle) and
+        /// the motion; the verdict so far.
+        struct SweepData
+        {
+            const World *world{nullptr};
+            const std::vector<Footprint::Part> *parts{nullptr};
+            const std::vector<std::vector<Vec2>> *points{nullptr};  // sweptPoints of each part
+            std::vector<std::vector<Vec2>> hulls;                   // their hulls, built on first need
+            const RigidSweep2 *motion{nullptr};
+            double margin{0.0};
+            bool exactArcs{true};
+            SweepVerdict verdict{SweepVerdict::Clear};
+        };
+
+        bool sweepCallback(fcl::CollisionObjectd *o1, fcl::CollisionObjectd *o2, void *cdata)
+        {
+            auto *d = static_cast<SweepData *>(cdata);
+            const Obstacle &o = d->world->obstacles()[obstacleIndex(o1, o2)];
+            if (d->hulls.empty())
+                for (const auto &p : *d->points)
+                    d->hulls.push_back(convexHull(p));
+            for (std::size_t i = 0; i < d->parts->size(); ++i)
+            {
+                const auto &body = (*d->parts)[i].vertices;
+                const auto &hull = d->hulls[i];
+                const SweepVerdict v =
+                    o.kind == Obstacle::Kind::Circle
+                        ? sweptVerdict(body, hull, *d->motion, o.center, o.radius, d->margin, kDistanceMargin,
+                                       d->exactArcs)
+                        : sweptVerdict(body, hull, *d->motion, o.vertices, d->margin, kDistanceMargin, d->exactArcs);
+                if (v != SweepVerdict::Clear)
+                {
+                    d->verdict = v;  // Blocked is final; Unknown is left to the caller's fallback
+                    return true;
+                }
+            }
             return false;
         }
     }  // namespace
@@ -295,6 +339,9 @@ namespace kinosteer::collision
                     g = std::make_shared<fcl::Convexd>(*static_cast<const fcl::Convexd *>(p.geometry.get()));
                 q->objects.push_back(std::make_unique<fcl::CollisionObjectd>(g, fcl::Transform3d::Identity()));
             }
+            q->sweepBox = std::make_shared<fcl::Boxd>(1.0, 1.0, 2.0 * kRobotHalfHeight);
+            q->sweepBox->computeLocalAABB();
+            q->sweepObject = std::make_unique<fcl::CollisionObjectd>(q->sweepBox, fcl::Transform3d::Identity());
             return q;
         }
 
@@ -381,6 +428,67 @@ namespace kinosteer::collision
             return data.minDistance - kDistanceMargin;
         }
 
+        SweepVerdict sweep(const RigidSweep2 &m, double margin, bool exactArcs)
+        {
+            constexpr double inf = std::numeric_limits<double>::infinity();
+            auto boxOf = [](const std::vector<Vec2> &pts, Bounds2 box) {
+                for (const Vec2 &p : pts)
+                    box = {std::min(box.xmin, p.x), std::min(box.ymin, p.y), std::max(box.xmax, p.x),
+                           std::max(box.ymax, p.y)};
+                return box;
+            };
+            auto inside = [&](const Bounds2 &box) {
+                return std::min({box.xmin - bounds->xmin, bounds->xmax - box.xmax, box.ymin - bounds->ymin,
+                                 bounds->ymax - box.ymax}) >= margin;
+            };
+            const auto &fp = footprint.parts();
+            // the points whose hulls contain the parts' sweeps; the hulls are built only when
+            // the broadphase reports a candidate
+            std::vector<std::vector<Vec2>> partPoints(fp.size());
+            Bounds2 box{inf, inf, -inf, -inf};
+            for (std::size_t i = 0; i < fp.size(); ++i)
+            {
+                sweptPoints(fp[i].vertices, m, partPoints[i]);
+                box = boxOf(partPoints[i], box);
+            }
+            std::vector<Vec2> pts;
+            if (bounds)
+            {
+                // the hulls' box (and the reference point's) first; the exact box of the
+                // vertex paths only when that comes near the bounds
+                pts.clear();
+                sweptPoints(std::vector<Vec2>{{0.0, 0.0}}, m, pts);
+                if (!inside(boxOf(pts, box)))
+                {
+                    bool exactBox = true;
+                    if (!inside(sweptBox(boundsPoints, m, &exactBox)))
+                        return exactBox ? SweepVerdict::Blocked : SweepVerdict::Unknown;
+                }
+            }
+            if (obstacleObjects.empty())
+                return SweepVerdict::Clear;
+            // The broadphase box: the box of the hulls' points, inflated by the margin (and a
+            // little more, so that a pair at distance margin + kDistanceMargin is seen).
+            const double grow = margin + 2.0 * kDistanceMargin;
+            Borrow b(*this);
+            RobotQuery &q = *b.q;
+            q.sweepBox->side = fcl::Vector3d(box.xmax - box.xmin + 2.0 * grow, box.ymax - box.ymin + 2.0 * grow,
+                                             2.0 * kRobotHalfHeight);
+            q.sweepBox->computeLocalAABB();
+            q.sweepObject->setTransform(
+                planarTransform(0.5 * (box.xmin + box.xmax), 0.5 * (box.ymin + box.ymax), 0.0));
+            q.sweepObject->computeAABB();
+            SweepData data;
+            data.world = &world;
+            data.parts = &fp;
+            data.points = &partPoints;
+            data.motion = &m;
+            data.margin = margin;
+            data.exactArcs = exactArcs;
+            manager.collide(q.sweepObject.get(), &data, sweepCallback);
+            return data.verdict;
+        }
+
         double boundsClearance(const Pose2 &pose) const
         {
             if (!bounds)
@@ -437,6 +545,21 @@ namespace kinosteer::collision
         if (!isFinite(pose))
             return -std::numeric_limits<double>::infinity();
         return impl_->boundsClearance(pose);
+    }
+
+    SweepVerdict CollisionChecker::sweep(const RigidSweep2 &motion, double margin, SweepTest test) const
+    {
+        if (!std::isfinite(margin) || margin < 0.0)
+            throw std::invalid_argument("CollisionChecker::sweep: the margin must be finite and ≥ 0, got " +
+                                        std::to_string(margin));
+        if (!(motion.duration >= 0.0))
+            throw std::invalid_argument("CollisionChecker::sweep: the duration must be ≥ 0, got " +
+                                        std::to_string(motion.duration));
+        if (!isFinite(motion.start) || !std::isfinite(motion.vx) || !std::isfinite(motion.vy) ||
+            !std::isfinite(motion.omega) || !std::isfinite(motion.duration) ||
+            !std::isfinite(motion.omega * motion.duration))
+            return SweepVerdict::Blocked;
+        return impl_->sweep(motion, margin, test == SweepTest::Exact);
     }
 
     const World &CollisionChecker::world() const { return impl_->world; }

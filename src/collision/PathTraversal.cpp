@@ -46,6 +46,18 @@ namespace kinosteer::collision
         return SpeedBound{0.0, 0.0, length_};
     }
 
+    std::optional<TwistPiece> CarPathTraversal::twistPiece(double s) const
+    {
+        for (std::size_t i = 0; i < path_.count; ++i)
+            if (s < cumulative_[i + 1] || i + 1 == path_.count)
+            {
+                // parameter = |arc length|: driving in reverse moves backwards and turns by −κ per metre
+                const double gear = path_.segments[i].length < 0.0 ? -1.0 : 1.0;
+                return TwistPiece{gear, 0.0, gear * path_.curvature(i), cumulative_[i + 1]};
+            }
+        return TwistPiece{0.0, 0.0, 0.0, length_};
+    }
+
     TwistTraversal::TwistTraversal(const Pose2 &start, double v, double omega, double duration)
       : start_(start), v_(v), omega_(omega), duration_(duration)
     {
@@ -68,6 +80,11 @@ namespace kinosteer::collision
     SpeedBound TwistTraversal::speedBound(double) const
     {
         return SpeedBound{std::fabs(v_), std::fabs(omega_), duration_};
+    }
+
+    std::optional<TwistPiece> TwistTraversal::twistPiece(double) const
+    {
+        return TwistPiece{v_, 0.0, omega_, duration_};
     }
 
     FunctionTraversal::FunctionTraversal(double duration, std::function<Pose2(double)> pose, double linearBound,

@@ -328,14 +328,15 @@ namespace kinosteer::harness
             sendLine(fd, "time REAL\t" + fmt(elapsed));
             sendLine(fd, "status ENUM\t" + std::to_string(static_cast<int>(ob::PlannerStatus::StatusType(status))));
             sendLine(fd, "solved BOOLEAN\t" + std::string(exact ? "1" : "0"));
-            // Collision checks: state checks plus the distance queries of continuous checks.
+            // Collision checks: state checks plus the queries (swept-region and distance) of
+            // the continuous checks.
             const long stateChecks = counting->count.load();
-            const long queries = static_cast<long>(continuousMotions ? continuousMotions->distanceQueries() : 0) +
-                                 static_cast<long>(continuousSteps ? continuousSteps->distanceQueries() : 0) +
+            const long queries = static_cast<long>(continuousMotions ? continuousMotions->queries() : 0) +
+                                 static_cast<long>(continuousSteps ? continuousSteps->queries() : 0) +
                                  static_cast<long>(avoidingQueries->load());
             sendLine(fd, "collision checks INTEGER\t" + std::to_string(stateChecks + queries));
             sendLine(fd, "state checks INTEGER\t" + std::to_string(stateChecks));
-            sendLine(fd, "distance queries INTEGER\t" + std::to_string(queries));
+            sendLine(fd, "continuous check queries INTEGER\t" + std::to_string(queries));
             if (continuousSteps)
                 sendLine(fd, "colliding steps INTEGER\t" + std::to_string(continuousSteps->collidingSteps()));
             sendLine(fd, "seed INTEGER\t" + std::to_string(seed));

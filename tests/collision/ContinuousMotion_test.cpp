@@ -30,10 +30,18 @@ namespace ob = ompl::base;
 
 namespace
 {
+    /// The piece tests compared: the default (exact sweeps), the hull-only variants and the
+    /// advancement-only algorithm that came before (the "before" figures).
+    constexpr PieceTest kTests[] = {PieceTest::Sweep, PieceTest::HullThenAdvancement, PieceTest::HullSplit,
+                                    PieceTest::Advancement};
+    constexpr std::size_t kTestCount = 4;
+    const char *kTestNames[kTestCount] = {"sweep", "hull+advance", "hull+split", "advancement (before)"};
+
     struct Tally
     {
         std::size_t segments{0}, colliding{0}, missed{0}, falseBeyondMargin{0}, nearMisses{0};
-        std::size_t queries{0}, bisectQueries{0};
+        // per piece test: queries in forward and bisection order, and the sweeps among them
+        std::size_t queries[kTestCount]{}, bisectQueries[kTestCount]{}, bisectSweeps[kTestCount]{};
     };
 
     struct Both
@@ -41,21 +49,30 @@ namespace
         ContinuousCheckResult forward, bisection;
     };
 
-    /// Compares one traversal in both check orders with the dense truth.
+    /// Compares one traversal in both check orders, with every piece test, with the dense
+    /// truth; returns the default (PieceTest::Sweep) results.
     Both compare(const test::RefWorld &w, const CollisionChecker &checker, const PathTraversal &tr, Tally &tally,
                  const std::string &what)
     {
-        Both out{checkTraversal(checker, tr, kDefaultContactMargin, CheckOrder::Forward),
-                 checkTraversal(checker, tr, kDefaultContactMargin, CheckOrder::Bisection)};
+        std::vector<ContinuousCheckResult> results;
+        for (std::size_t k = 0; k < kTestCount; ++k)
+        {
+            results.push_back(checkTraversal(checker, tr, kDefaultContactMargin, CheckOrder::Forward, kTests[k]));
+            results.push_back(checkTraversal(checker, tr, kDefaultContactMargin, CheckOrder::Bisection, kTests[k]));
+            tally.queries[k] += results[2 * k].queries;
+            tally.bisectQueries[k] += results[2 * k + 1].queries;
+            tally.bisectSweeps[k] += results[2 * k + 1].sweepQueries;
+            EXPECT_EQ(results[2 * k].queries, results[2 * k].distanceQueries + results[2 * k].sweepQueries);
+        }
+        const Both out{results[0], results[1]};
         const test::Truth truth = test::denseTruth(w, checker.footprint(), tr, false);
         ++tally.segments;
-        tally.queries += out.forward.queries;
-        tally.bisectQueries += out.bisection.queries;
         tally.colliding += truth.collides ? 1 : 0;
         std::optional<test::Truth> full;
-        for (const auto *r : {&out.forward, &out.bisection})
+        for (std::size_t i = 0; i < results.size(); ++i)
         {
-            const char *order = r == &out.forward ? " (forward)" : " (bisection)";
+            const ContinuousCheckResult *r = &results[i];
+            const std::string order = std::string(i % 2 == 0 ? " (forward, " : " (bisection, ") + kTestNames[i / 2] + ")";
             if (r->valid && truth.collides)
             {
                 ++tally.missed;
@@ -78,11 +95,16 @@ namespace
                     ++tally.nearMisses;
             }
         }
-        if (!out.forward.valid && truth.collides && out.forward.collision > 0.0)
+        for (std::size_t k = 0; k < kTestCount; ++k)
         {
-            // the reported last valid parameter lies before the first collision, and is free
-            EXPECT_LE(out.forward.lastValid, truth.firstCollision + 1e-12) << what;
-            EXPECT_GT(test::refClearance(w, checker.footprint(), tr.pose(out.forward.lastValid)), 0.0) << what;
+            const ContinuousCheckResult &f = results[2 * k];
+            if (!f.valid && truth.collides && f.collision > 0.0)
+            {
+                // the reported last valid parameter lies before the first collision, and is free
+                EXPECT_LE(f.lastValid, truth.firstCollision + 1e-12) << what << " " << kTestNames[k];
+                EXPECT_GT(test::refClearance(w, checker.footprint(), tr.pose(f.lastValid)), 0.0)
+                    << what << " " << kTestNames[k];
+            }
         }
         return out;
     }
@@ -91,9 +113,12 @@ namespace
     {
         std::cout << "[ motions  ] " << what << ": " << t.segments << " segments, " << t.colliding << " colliding, "
                   << t.missed << " missed, " << t.falseBeyondMargin << " false beyond margin, " << t.nearMisses
-                  << " rejected within margin; distance queries/segment: forward "
-                  << static_cast<double>(t.queries) / t.segments << ", bisection "
-                  << static_cast<double>(t.bisectQueries) / t.segments << "\n";
+                  << " rejected within margin (all orders and piece tests)\n";
+        for (std::size_t k = 0; k < kTestCount; ++k)
+            std::cout << "[ queries  ]   " << kTestNames[k] << ": queries/segment forward "
+                      << static_cast<double>(t.queries[k]) / t.segments << ", bisection "
+                      << static_cast<double>(t.bisectQueries[k]) / t.segments << " (of which sweeps "
+                      << static_cast<double>(t.bisectSweeps[k]) / t.segments << ")\n";
     }
 
 }  // namespace
@@ -417,4 +442,60 @@ TEST(ContinuousMotion, BadInput)
     auto dsi = std::make_shared<ob::SpaceInformation>(dubins);
     EXPECT_THROW(ContinuousMotionValidator(dsi, nullptr), std::invalid_argument);
     EXPECT_THROW(ContinuousMotionValidator(dsi, checker, -1.0), std::invalid_argument);
+}
+
+TEST(ContinuousMotion, SweepQueriesPerPiece)
+{
+    // A free car path costs one sweep per non-empty segment and no distance query; a
+    // FunctionTraversal (no twist structure) costs distance queries only; the grazing pass
+    // is decided by one sweep each way, for every piece test that is exact on straights.
+    World w;
+    w.setBounds({-20.0, -20.0, 20.0, 20.0});
+    w.addBox(0.0, 0.0, 1.0, 1.0);
+    const CollisionChecker checker(w, Footprint::box(1.0, 1.0));
+    CarPath path;
+    path.radius = 2.0;
+    path.count = 3;
+    path.segments[0] = {SegmentType::Left, 2.0};
+    path.segments[1] = {SegmentType::Straight, 3.0};
+    path.segments[2] = {SegmentType::Right, -1.5};
+    const CarPathTraversal car(Pose2{-10.0, 5.0, 0.0}, path);
+    for (const CheckOrder order : {CheckOrder::Forward, CheckOrder::Bisection})
+    {
+        const auto r = checkTraversal(checker, car, kDefaultContactMargin, order);
+        EXPECT_TRUE(r.valid);
+        EXPECT_EQ(r.sweepQueries, 3u);
+        EXPECT_EQ(r.distanceQueries, 0u);
+        EXPECT_EQ(r.queries, 3u);
+    }
+    const FunctionTraversal fn(
+        4.0, [](double t) { return Pose2{-10.0 + t, 5.0, 0.0}; }, 1.0, 0.0);
+    const auto rf = checkTraversal(checker, fn, kDefaultContactMargin, CheckOrder::Bisection);
+    EXPECT_TRUE(rf.valid);
+    EXPECT_EQ(rf.sweepQueries, 0u);
+    EXPECT_GT(rf.distanceQueries, 0u);
+    // grazing along the box at 2·margin: one sweep, valid; at margin/2: one sweep, rejected
+    for (const PieceTest test : {PieceTest::Sweep, PieceTest::HullThenAdvancement, PieceTest::HullSplit})
+    {
+        const auto ok = checkTraversal(checker, TwistTraversal(Pose2{-5.0, 1.0 + 2.0 * kDefaultContactMargin, 0.0},
+                                                               1.0, 0.0, 10.0),
+                                       kDefaultContactMargin, CheckOrder::Bisection, test);
+        EXPECT_TRUE(ok.valid);
+        EXPECT_EQ(ok.queries, 1u);
+        const auto no = checkTraversal(checker, TwistTraversal(Pose2{-5.0, 1.0 + 0.5 * kDefaultContactMargin, 0.0},
+                                                               1.0, 0.0, 10.0),
+                                       kDefaultContactMargin, CheckOrder::Bisection, test);
+        EXPECT_FALSE(no.valid);
+        EXPECT_EQ(no.queries, 1u);
+    }
+    // a pure rotation grazing the box corner: the exact sweep decides it in one query
+    const CollisionChecker longer(w, Footprint::box(3.4, 0.4));
+    const auto spin = checkTraversal(longer, TwistTraversal(Pose2{0.0, -3.0, 0.0}, 0.0, 1.0, kTwoPi),
+                                     kDefaultContactMargin, CheckOrder::Bisection);
+    EXPECT_TRUE(spin.valid);  // reaches 1.72 m from its centre, the box is 2.5 m away
+    EXPECT_EQ(spin.queries, 1u);
+    const auto hit = checkTraversal(longer, TwistTraversal(Pose2{0.0, -2.0, 0.0}, 0.0, 1.0, kTwoPi),
+                                    kDefaultContactMargin, CheckOrder::Bisection);
+    EXPECT_FALSE(hit.valid);  // 1.72 m > 1.5 m to the box's lower edge
+    EXPECT_EQ(hit.queries, 1u);
 }

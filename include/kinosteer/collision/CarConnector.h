@@ -29,7 +29,7 @@ namespace kinosteer::collision
     struct ConnectStats
     {
         std::size_t wordsTried{0};  ///< candidate words checked
-        std::size_t queries{0};     ///< distance queries made
+        std::size_t queries{0};     ///< queries made (swept-region and distance)
         std::size_t rank{0};        ///< 0-based cost rank of the returned word (if any)
     };
 

@@ -21,6 +21,15 @@
 ///   height 2·kObstacleHalfHeight (FCL 0.7 has no distance function for TriangleP), robot
 ///   parts boxes or prisms of height 2·kRobotHalfHeight inside that range.
 ///
+/// ## Swept-region queries
+/// sweep() checks a whole rigid motion piece (a constant body twist: a straight or an arc)
+/// in one broadphase traversal: the query box is the bounding box of the parts' swept-hull
+/// points (sweptPoints), inflated by the margin; each candidate obstacle is tested against
+/// each part's swept hull (sweptHull: exact for translations), and, for an arc whose hull
+/// comes within the margin, by the exact arc tests of sweptVerdict(). The bounds are checked
+/// on the same points and, near the bounds, on the exact box of the vertex paths (sweptBox).
+/// Always the exact planar geometry (also in FclIndep mode).
+///
 /// ## The clearance guarantee
 /// Exact mode: clearance = exact planar signed distance − kDistanceMargin (the margin covers
 /// the rounding of placing the footprint). FclIndep mode: (1 − kGjkRelativeTolerance)·d_FCL −
@@ -59,6 +68,13 @@ namespace kinosteer::collision
     inline constexpr double kObstacleHalfHeight = 1.0;
     inline constexpr double kRobotHalfHeight = 0.5;
 
+    /// How sweep() decides an arc piece whose swept hull comes within the margin of an obstacle.
+    enum class SweepTest
+    {
+        Exact,    ///< the exact arc tests (default): the answer is Clear or Blocked
+        HullOnly  ///< only the hull: such arcs are Unknown (for comparison)
+    };
+
     /// State checks of one footprint in one world.
     class CollisionChecker
     {
@@ -96,6 +112,18 @@ namespace kinosteer::collision
         /// boundary, metres: min over vertices of the distance to the four sides, negative
         /// when outside; +∞ without bounds.
         double boundsClearance(const Pose2 &pose) const;
+
+        /// One swept-region query: does the footprint keep clearance ≥ @p margin over the whole
+        /// rigid piece @p motion (every pose motion.poseAt(τ), τ ∈ [0, duration])?
+        /// - Clear: for every τ the footprint and the reference point stay ≥ margin inside the
+        ///   bounds and every obstacle is ≥ margin + kDistanceMargin away, so clearance() ≥ margin
+        ///   at every pose of the piece.
+        /// - Blocked: some pose of the piece has exact clearance below margin + kDistanceMargin
+        ///   (plus rounding, ~1e-14 of the coordinates); non-finite motions are Blocked.
+        /// - Unknown: not decided (HullOnly and an arc in contact, or an arc of radius above
+        ///   kMaxArcRadius in contact).
+        /// @throws std::invalid_argument if @p margin is negative or not finite, or the duration is negative.
+        SweepVerdict sweep(const RigidSweep2 &motion, double margin, SweepTest test = SweepTest::Exact) const;
 
         /// The obstacles checked against.
         const World &world() const;

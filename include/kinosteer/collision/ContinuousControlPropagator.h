@@ -61,10 +61,11 @@ namespace kinosteer::collision
             return inner_->steer(from, to, result, duration);
         }
 
-        /// Steps checked, steps that collided, distance queries made (thread-safe).
+        /// Steps checked, steps that collided, queries made (swept-region and distance
+        /// queries together; thread-safe).
         std::size_t checkedSteps() const { return steps_.load(); }
         std::size_t collidingSteps() const { return collisions_.load(); }
-        std::size_t distanceQueries() const { return queries_.load(); }
+        std::size_t queries() const { return queries_.load(); }
         const ompl::control::StatePropagatorPtr &inner() const { return inner_; }
 
     private:

@@ -10,6 +10,11 @@
 /// (v + ω·r_max)·Δt. Stepping by clearance / (v + ω·r_max) can therefore never jump over
 /// an obstacle (conservative advancement).
 ///
+/// Traversals that know more say so through twistPiece(): on a piece where the motion is a
+/// constant body twist (a translation, or a rotation about one fixed centre: every arc and
+/// straight of a car path, every constant control) the continuous validator replaces the
+/// step-by-step advancement by one exact swept-region query (see ContinuousMotionValidator.h).
+///
 /// Ready adapters: CarPathTraversal (Dubins and Reeds–Shepp paths, parameter = arc length),
 /// TwistTraversal (a constant control (v, ω) for a duration: propagated control segments
 /// of all the SE(2) systems), FunctionTraversal (any other steering: a pose function and
@@ -19,6 +24,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "kinosteer/core/CarPath.h"
@@ -37,6 +43,20 @@ namespace kinosteer::collision
         double pointSpeed(double radius) const { return linear + angular * radius; }
     };
 
+    /// A span of a traversal on which the motion is a constant body twist: the body moves
+    /// with the body-frame velocity (vx, vy) and the angular velocity ω, all per unit
+    /// parameter. Then for τ ∈ [0, end − t]
+    /// @f[ q(t + τ) = q(t) \circ \exp(τ\,(v_x, v_y, ω)), @f]
+    /// i.e. θ grows by ωτ and p moves by R(θ(t))·∫₀^τ R(ωs)(v_x, v_y) ds (RigidSweep2::poseAt):
+    /// every footprint point translates (ω = 0) or turns about one fixed centre (ω ≠ 0).
+    struct TwistPiece
+    {
+        double vx{0.0};     ///< body-frame velocity along the heading, metres per unit parameter
+        double vy{0.0};     ///< body-frame velocity to the left, metres per unit parameter
+        double omega{0.0};  ///< dθ/dt, radians per unit parameter
+        double end{std::numeric_limits<double>::infinity()};  ///< the twist holds up to here
+    };
+
     /// A parameterized planar motion; t ∈ [0, duration()].
     class PathTraversal
     {
@@ -48,6 +68,15 @@ namespace kinosteer::collision
         virtual Pose2 pose(double t) const = 0;
         /// Speed bounds valid on [t, result.end] (end > t unless t = T).
         virtual SpeedBound speedBound(double t) const = 0;
+        /// The constant body twist of the motion on [t, result.end] (end > t for t < T), or
+        /// nullopt when the traversal knows no such structure there (the default): the
+        /// validator then advances on speedBound() alone. An implementation must agree with
+        /// pose() to rounding: pose(t + τ) = RigidSweep2{pose(t), vx, vy, ω, ·}.poseAt(τ).
+        virtual std::optional<TwistPiece> twistPiece(double t) const
+        {
+            (void)t;
+            return std::nullopt;
+        }
     };
 
     /// A Dubins or Reeds–Shepp path (a CarPath) from a start pose, parameterized by arc
@@ -64,6 +93,8 @@ namespace kinosteer::collision
         Pose2 pose(double s) const override;
         /// Linear 1, angular |κ| of the segment containing s, valid to its end.
         SpeedBound speedBound(double s) const override;
+        /// The segment containing s: twist (±1, 0, ±κ) (the sign of the gear), valid to its end.
+        std::optional<TwistPiece> twistPiece(double s) const override;
 
     private:
         Pose2 start_;
@@ -87,13 +118,16 @@ namespace kinosteer::collision
         Pose2 pose(double t) const override;
         /// |v| and |ω| for the whole duration.
         SpeedBound speedBound(double t) const override;
+        /// (v, 0, ω) for the whole duration.
+        std::optional<TwistPiece> twistPiece(double t) const override;
 
     private:
         Pose2 start_;
         double v_, omega_, duration_;
     };
 
-    /// Any motion given as a pose function with global speed bounds (one piece).
+    /// Any motion given as a pose function with global speed bounds (one piece, no twist
+    /// structure: twistPiece() is nullopt).
     class FunctionTraversal final : public PathTraversal
     {
     public:

@@ -86,7 +86,7 @@ namespace kinosteer::plugin
             controlTraversal;
         /// Optional: an obstacle-aware steering propagator for the steered control planners
         /// (the cars steer along the cheapest collision-free word instead of the shortest
-        /// one). It counts its distance queries into @p queries. Empty: steer() ignores
+        /// one). It counts its collision queries into @p queries. Empty: steer() ignores
         /// obstacles and propagation stops at the first invalid step.
         std::function<ompl::control::StatePropagatorPtr(ompl::control::SpaceInformation *,
                                                         std::shared_ptr<const collision::CollisionChecker> checker,
