@@ -92,21 +92,45 @@ namespace kinosteer
 
     Pose2 poseAlong(const Pose2 &start, const CarPath &path, double s)
     {
-        Pose2 p = start;
         if (!(s > 0.0))
-            return p;
+            return start;
+        // The heading's cos/sin are carried from segment to segment, so each arc costs one
+        // sin/(1 − cos) of its turning angle d instead of two sin/cos (advanceArc): an arc of
+        // signed radius r = ±ρ moves the car by r·(c·sin d − s·(1 − cos d), s·sin d + c·(1 − cos d))
+        // and rotates (c, s) by d. 1 − cos d is computed without cancellation, so short arcs
+        // keep full relative accuracy.
+        double x = start.x, y = start.y, theta = start.theta, sn, cs;
+        fastSinCos(theta, sn, cs);
         for (std::size_t i = 0; i < path.count; ++i)
         {
             const double l = path.segments[i].length;
             const double al = std::fabs(l);
-            if (s < al)
+            const bool last = s < al;
+            const double ls = last ? (l < 0.0 ? -s : s) : l;
+            const SegmentType type = path.segments[i].type;
+            if (type == SegmentType::Straight)
             {
-                p = advanceArc(p, path.curvature(i), l < 0.0 ? -s : s);
-                return p;
+                x += ls * cs;
+                y += ls * sn;
             }
-            p = advanceArc(p, path.curvature(i), l);
+            else
+            {
+                const double r = type == SegmentType::Left ? path.radius : -path.radius;
+                const double d = ls / r;
+                double sd, od;
+                sinOmcAny(d, sd, od);
+                const double dc = cs * od + sn * sd;  // cos θ − cos(θ + d)
+                const double ds = cs * sd - sn * od;  // sin(θ + d) − sin θ
+                x += r * ds;
+                y += r * dc;
+                theta += d;
+                cs -= dc;
+                sn += ds;
+            }
+            if (last)
+                return Pose2{x, y, theta};
             s -= al;
         }
-        return p;
+        return Pose2{x, y, theta};
     }
 }  // namespace kinosteer

@@ -75,10 +75,6 @@ namespace kinosteer
         /// Receives candidate words (normalized lengths t, u, v ≥ 0) and keeps the best.
         struct BestSink
         {
-            void addLength(double) {}
-            /// Only the length is wanted (distance()): LSL and RSR lengths may then come from
-            /// sign tests without their arc angles (see outerLengthBySigns).
-            static constexpr bool kLengthOnly = false;
             double best = std::numeric_limits<double>::infinity();
             /// best plus the snap penalty of its word: what later words are compared with.
             double rank = std::numeric_limits<double>::infinity();
@@ -103,22 +99,9 @@ namespace kinosteer
             }
         };
 
-        /// The best length only, for distance().
-        struct LengthSink : BestSink
-        {
-            static constexpr bool kLengthOnly = true;
-            void addLength(double l)
-            {
-                if (l < rank)
-                    best = rank = l;
-            }
-        };
-
         /// Collects every candidate.
         struct AllSink
         {
-            static constexpr bool kLengthOnly = false;
-            void addLength(double) {}
             struct Item
             {
                 DubinsWord word;
@@ -147,9 +130,10 @@ namespace kinosteer
         /// keeps them below any snapped (kArcSnap) solution. Used only to skip words.
         constexpr double kBoundMargin = 1e-9;
 
+        /// @p phi ∈ [−π, π] (normalize() wraps it), so φ mod 2π needs one test.
         inline double outerTurnBound(double phi)
         {
-            const double w = wrapTwoPi(phi);
+            const double w = phi < 0.0 ? phi + kTwoPi : phi;
             return w > kTwoPi - kBoundMargin ? 0.0 : std::max(0.0, w - kBoundMargin);
         }
 
@@ -224,18 +208,6 @@ namespace kinosteer
                 const CscWord &c = w[i == 0 ? first : (i == first ? 0 : i)];
                 if (!sink.worth(c.lowerBound))
                     continue;  // later words have larger bounds, but the sink may collect all
-                if constexpr (Sink::kLengthOnly)
-                {
-                    if (!c.inner)
-                    {
-                        const double l = outerLengthBySigns(c.cx, c.cy, c.u, c.phi, c.word == DubinsWord::LSL ? sphi : -sphi, omc);
-                        if (l >= 0.0)
-                        {
-                            sink.addLength(l);
-                            continue;
-                        }
-                    }
-                }
                 double t, snapped = 0.0;
                 if (!c.inner && c.u < kTinyStraight)
                     t = 0.0;  // coincident circles: the word is one arc
@@ -268,6 +240,131 @@ namespace kinosteer
             }
         }
 
+        /// The winning word of shortestWord(), when the caller wants the path (solve()).
+        struct Winner
+        {
+            DubinsWord word{DubinsWord::LSL};
+            double t = 0, u = 0, v = 0;
+            /// An outer word whose length came from sign tests: t and v are computed from
+            /// (cx, cy) and φ only if it wins (finishOuter).
+            bool deferred = false;
+            double cx = 0, cy = 0, phi = 0;
+        };
+
+        /// The arcs of an outer-tangent word, exactly as evaluateAll computes them.
+        inline void finishOuter(double cx, double cy, double u, double ph, double &t, double &v)
+        {
+            double snapped = 0.0;
+            t = u < kTinyStraight ? 0.0
+                                  : snapArc(fastAtan2(cy, cx), kArcSnap / std::max(1.0, u), std::max(1.0, u), snapped);
+            v = snapArc(ph - t, kArcSnap, 1.0, snapped);
+        }
+
+        /// The shortest word: the same words, bounds, snapping and snap penalty as
+        /// evaluateAll with a BestSink, without its bookkeeping. LSL and RSR come first:
+        /// their lengths need no arctangent (outerLengthBySigns) and are exact, so they are
+        /// the tightest upper bound against which the inner-tangent words (one arctangent
+        /// each) and the CCC words are pruned. Returns the length; with @p win (solve())
+        /// also the word and its arcs (one more arctangent if an outer word wins).
+        template <bool kTrack>
+        inline double shortestWord(double x, double y, double phi, double sphi, double omc, Winner *win)
+        {
+            double best = std::numeric_limits<double>::infinity();
+            double rank = best;  // best + the snap penalty of its word (see BestSink)
+            const auto consider = [&](double l, double r, DubinsWord w, double t, double u, double v) {
+                if (r < rank)
+                {
+                    best = l;
+                    rank = r;
+                    if constexpr (kTrack)
+                    {
+                        win->word = w;
+                        win->t = t;
+                        win->u = u;
+                        win->v = v;
+                        win->deferred = false;
+                    }
+                }
+            };
+            // Outer tangents: A (LSL) and A' (RSR, mirrored goal (x, −y, −φ)).
+            const double ax = x - sphi, ay = y - omc;
+            const double rax = x + sphi, ray = -y - omc;
+            const double a = std::sqrt(ax * ax + ay * ay);
+            const double ra = std::sqrt(rax * rax + ray * ray);
+            const auto outer = [&](DubinsWord w, double cx, double cy, double u, double ph, double sph) {
+                const double l = outerLengthBySigns(cx, cy, u, ph, sph, omc);
+                if (l >= 0.0)
+                {
+                    if (l < rank)
+                    {
+                        best = rank = l;
+                        if constexpr (kTrack)
+                        {
+                            win->word = w;
+                            win->u = u;
+                            win->deferred = true;
+                            win->cx = cx;
+                            win->cy = cy;
+                            win->phi = ph;
+                        }
+                    }
+                    return;
+                }
+                double snapped = 0.0;
+                const double t = u < kTinyStraight
+                                     ? 0.0
+                                     : snapArc(fastAtan2(cy, cx), kArcSnap / std::max(1.0, u), std::max(1.0, u), snapped);
+                const double v = snapArc(ph - t, kArcSnap, 1.0, snapped);
+                const double len = t + u + v;
+                consider(len, len + kSnapPenalty * snapped, w, t, u, v);
+            };
+            outer(DubinsWord::LSL, ax, ay, a, phi, sphi);
+            outer(DubinsWord::RSR, rax, ray, ra, -phi, -sphi);
+            // Inner tangents (see evaluateAll): u + |φ| bounds the length from below.
+            const double absPhi = std::max(0.0, std::fabs(phi) - kBoundMargin);
+            const auto inner = [&](DubinsWord w, double bx, double wl, double ph) {
+                const double u2 = bx * bx + wl * (wl - 4.0);
+                if (!(u2 >= -kTangentSlack))
+                    return;
+                const double u = std::sqrt(std::max(0.0, u2));
+                if (!(u + absPhi < rank))
+                    return;
+                const double by = wl - 2.0;
+                double snapped = 0.0;
+                const double t = snapArc(fastAtan2(by * u + 2.0 * bx, bx * u - 2.0 * by), kArcSnap / std::max(1.0, u),
+                                         std::max(1.0, u), snapped);
+                const double v = snapArc(t - ph, kArcSnap, 1.0, snapped);
+                const double len = t + u + v;
+                consider(len, len + kSnapPenalty * snapped, w, t, u, v);
+            };
+            inner(DubinsWord::LSR, x + sphi, y + omc, phi);
+            inner(DubinsWord::RSL, x - sphi, -y + omc, -phi);
+            // CCC (see evaluateAll): the middle arc p > π.
+            if (kPi < rank)
+            {
+                const auto ccc = [&](DubinsWord w, double cx, double cy, double d, double ph) {
+                    if (d > 4.0 + kTangentSlack)
+                        return;
+                    const double h = std::sqrt(std::max(0.0, 4.0 - 0.25 * d * d));
+                    const double p = kPi + 2.0 * fastAtan2(h, 0.5 * d);
+                    if (!(p < rank))
+                        return;
+                    const double re = cx * 0.5 * d - cy * h, im = cy * 0.5 * d + cx * h;
+                    double snapped = 0.0;
+                    const double t = snapArc(fastAtan2(re, -im), 0.25 * kArcSnap, 4.0, snapped);
+                    const double v = snapArc(ph - t + p, kArcSnap, 1.0, snapped);
+                    const double len = t + p + v;
+                    consider(len, len + kSnapPenalty * snapped, w, t, p, v);
+                };
+                ccc(DubinsWord::LRL, ax, ay, a, phi);
+                ccc(DubinsWord::RLR, rax, ray, ra, -phi);
+            }
+            if constexpr (kTrack)
+                if (win->deferred)
+                    finishOuter(win->cx, win->cy, win->u, win->phi, win->t, win->v);
+            return best;
+        }
+
         CarPath makePath(DubinsWord w, double t, double u, double v, double rho)
         {
             CarPath p;
@@ -295,17 +392,17 @@ namespace kinosteer
             bool coincident;
         };
 
-        Local normalize(const Pose2 &from, const Pose2 &to, double rho)
+        /// @p invRho = 1/ρ: a multiplication instead of two divisions on the critical path
+        /// (1/ρ itself does not depend on the poses, so it overlaps the frame change).
+        Local normalize(const Pose2 &from, const Pose2 &to, double invRho)
         {
             if (!isFinite(from) || !isFinite(to))
             {
                 requireFinite(from, "Dubins start");
                 requireFinite(to, "Dubins goal");
             }
-            const Pose2 l = toLocalFrame(from, to);
-            const double phi = wrapPi(l.theta);
-            Local out{l.x / rho, l.y / rho, phi, 0.0, 0.0, false};
-            sinOmc(phi, out.sphi, out.omc);
+            const LocalGoal l = toLocalGoal(from, to);
+            Local out{l.x * invRho, l.y * invRho, l.phi, l.sphi, l.omc, false};
             out.coincident = std::fabs(out.x) <= DubinsSteering::kCoincident &&
                              std::fabs(out.y) <= DubinsSteering::kCoincident &&
                              std::fabs(out.phi) <= DubinsSteering::kCoincident;
@@ -322,31 +419,29 @@ namespace kinosteer
 
     DubinsPath DubinsSteering::solve(const Pose2 &from, const Pose2 &to) const
     {
-        const Local l = normalize(from, to, rho_);
+        const Local l = normalize(from, to, 1.0 / rho_);
         DubinsPath out;
         out.path.radius = rho_;
         if (l.coincident)
             return out;
-        BestSink sink;
-        evaluateAll(l.x, l.y, l.phi, l.sphi, l.omc, sink);
-        out.word = sink.word;
-        out.path = makePath(sink.word, sink.t, sink.u, sink.v, rho_);
+        Winner win;
+        shortestWord<true>(l.x, l.y, l.phi, l.sphi, l.omc, &win);
+        out.word = win.word;
+        out.path = makePath(win.word, win.t, win.u, win.v, rho_);
         return out;
     }
 
     double DubinsSteering::distance(const Pose2 &from, const Pose2 &to) const
     {
-        const Local l = normalize(from, to, rho_);
+        const Local l = normalize(from, to, 1.0 / rho_);
         if (l.coincident)
             return 0.0;
-        LengthSink sink;
-        evaluateAll(l.x, l.y, l.phi, l.sphi, l.omc, sink);
-        return sink.best * rho_;
+        return shortestWord<false>(l.x, l.y, l.phi, l.sphi, l.omc, nullptr) * rho_;
     }
 
     std::size_t DubinsSteering::candidates(const Pose2 &from, const Pose2 &to, std::array<DubinsPath, 6> &out) const
     {
-        const Local l = normalize(from, to, rho_);
+        const Local l = normalize(from, to, 1.0 / rho_);
         if (l.coincident)
         {
             out[0] = DubinsPath{};

@@ -84,6 +84,7 @@ namespace kinosteer
 
         struct BestSink
         {
+            static constexpr bool kCostOnly = false;
             CostModel model;
             double best = std::numeric_limits<double>::infinity();
             Candidate cand;
@@ -162,8 +163,46 @@ namespace kinosteer
             }
         };
 
+        /// The least cost only (distance()): no candidate is stored, mirrored or reordered.
+        /// Its minimum is the minimum of the candidates' costs; BestSink's can be above it by
+        /// at most its tie margin kTie·(1 + best) (a near-tie with a shorter last segment is
+        /// not taken), ~1e-14 relative.
+        struct CostSink
+        {
+            static constexpr bool kCostOnly = true;
+            CostModel model;
+            double best = std::numeric_limits<double>::infinity();
+            double floor = 0.0;  // as BestSink
+            bool worth(double lowerBound) const { return std::max(lowerBound, floor) * model.minWeight < best; }
+
+            /// A formula's lengths in its image: time-flip negates them; reflection and
+            /// reversal change neither Σ|l|, the forward/reverse split nor the cusp count.
+            template <class T>
+            void take(const T *len, std::uint8_t n, bool flip)
+            {
+                double c;
+                if (model.plain)
+                {
+                    T l = 0;
+                    for (std::uint8_t i = 0; i < n; ++i)
+                        l += std::fabs(len[i]);
+                    c = static_cast<double>(l);
+                }
+                else
+                {
+                    double l[5];
+                    for (std::uint8_t i = 0; i < n; ++i)
+                        l[i] = static_cast<double>(flip ? -len[i] : len[i]);
+                    c = model.cost(l, n);
+                }
+                if (c < best)
+                    best = c;
+            }
+        };
+
         struct AllSink
         {
+            static constexpr bool kCostOnly = false;
             CostModel model;
             std::array<Candidate, kReedsSheppMaxCandidates> items;
             std::array<double, kReedsSheppMaxCandidates> costs{};
@@ -342,17 +381,22 @@ namespace kinosteer
         [[gnu::always_inline]] inline void emit(Sink &sink, const SegmentType *types, const T *len, std::uint8_t n,
                          ReedsSheppFamily family, bool flip, bool reflect, bool backwards)
         {
-            if (!sink.promising(len, n) || sink.surelyNotBetter(len, n, backwards))
-                return;
-            SegmentType ty[5];
-            double l[5];
-            for (std::uint8_t i = 0; i < n; ++i)
+            if constexpr (Sink::kCostOnly)
+                sink.take(len, n, flip);
+            else
             {
-                const std::uint8_t j = backwards ? static_cast<std::uint8_t>(n - 1 - i) : i;
-                ty[i] = reflect ? mirror(types[j]) : types[j];
-                l[i] = static_cast<double>(flip ? -len[j] : len[j]);
+                if (!sink.promising(len, n) || sink.surelyNotBetter(len, n, backwards))
+                    return;
+                SegmentType ty[5];
+                double l[5];
+                for (std::uint8_t i = 0; i < n; ++i)
+                {
+                    const std::uint8_t j = backwards ? static_cast<std::uint8_t>(n - 1 - i) : i;
+                    ty[i] = reflect ? mirror(types[j]) : types[j];
+                    l[i] = static_cast<double>(flip ? -len[j] : len[j]);
+                }
+                sink.add(ty, l, n, family);
             }
-            sink.add(ty, l, n, family);
         }
 
         // ---------------------------------------------------------------- formulas
@@ -377,9 +421,21 @@ namespace kinosteer
             }
             // t = ∠A ≥ 0 and v = ∠(e^{iφ}·Ā) ≥ 0, tested on signs before the arctangent.
             const T c = 1.0 - g.m;
-            if (!angleMaybeNonNegative(ax, ay) ||
-                !angleMaybeNonNegative(c * ax + g.s * ay, g.s * ax - c * ay))
+            const T vx = c * ax + g.s * ay, vy = g.s * ax - c * ay;
+            if (!angleMaybeNonNegative(ax, ay) || !angleMaybeNonNegative(vx, vy))
                 return false;
+            if constexpr (Sink::kCostOnly)
+            {
+                // Only the cost is wanted. When both sines are surely positive, t, v ∈ (0, π)
+                // (by more than 1e-8), both are accepted below, and t + v ∈ (0, 2π) with
+                // t + v ≡ φ is φ mod 2π: the length needs no arctangent. The word is one
+                // gear, so writing the turning as one arc changes no cost term.
+                if (!angleMaybeNonPositive(ax, ay) && !angleMaybeNonPositive(vx, vy))
+                {
+                    out[0] = g.phi < 0 ? g.phi + RealPi<T>::two : g.phi, out[1] = u, out[2] = 0;
+                    return true;
+                }
+            }
             const T t = atan2T(ay, ax);
             if (t < -Z)
                 return false;
@@ -428,12 +484,16 @@ namespace kinosteer
             if (a2 > 16.0 + kContactSlack)
                 return false;
             const T a = im.ua;
-            // |u| = 2 asin(a/4) ≥ a/2
-            if (!sink.worth(0.5 * a))
+            // |u| = 2 asin(a/4) ≥ w₀ = a/2 + a³/192 (the series of asin has positive terms).
+            // With t + v ≡ φ + u = φ − |u| (below), |t| + |u| + |v| ≥ w + |wrapPi(φ − w)| at
+            // w = |u|, a function of w with slope 0 or 2, so at least its value at w₀.
+            const T w0 = 0.5 * a + a * a * a * (1.0 / 192.0);
+            if (!sink.worth(w0 + std::max(T(0), std::fabs(wrapPiT(g.phi - w0)) - kBoundMargin)))
                 return false;
             const T ax = g.x - g.s, ay = g.y - g.m;
             const T u = -2.0 * asinT(0.25 * a);
-            if (!sink.worth(-u))
+            // Heading: v = φ − t + u, so t + v ≡ φ + u and |t| + |v| ≥ |wrapPi(φ + u)|.
+            if (!sink.worth(-u + std::max(T(0), std::fabs(wrapPiT(g.phi + u)) - kBoundMargin)))
                 return false;
             const T t = wrapPiT(atan2T(ay, ax) + 0.5 * u + RealPi<T>::pi);
             if (t < -Z || u > Z)
@@ -472,7 +532,8 @@ namespace kinosteer
                 return false;
             const T cu = rho, su = std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
             const T u = atan2T(su, cu);  // acos ρ ∈ [0, π/3]
-            if (!sink.worth(2.0 * u))
+            // Heading (tauOmega): v ≡ t − 2u − φ, so |t| + |v| ≥ |wrapPi(φ + 2u)|.
+            if (!sink.worth(2.0 * u + std::max(T(0), std::fabs(wrapPiT(g.phi + 2.0 * u)) - kBoundMargin)))
                 return false;
             // v = −u, δ = u − v = 2u < π.
             const T sd = 2.0 * su * cu, cd = 2.0 * cu * cu - 1.0;
@@ -495,7 +556,8 @@ namespace kinosteer
             const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
             const T cu = rho, su = -std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
             const T u = atan2T(su, cu);  // −acos ρ ∈ [−π/2, 0]
-            if (u < -RealPi<T>::half || !sink.worth(-2.0 * u))
+            // Heading (tauOmega): v ≡ t − φ, so |t| + |v| ≥ |wrapPi φ|.
+            if (u < -RealPi<T>::half || !sink.worth(-2.0 * u + std::max(T(0), im.h->absPhi - kBoundMargin)))
                 return false;
             T t, v;
             tauOmega(u, u, su, cu, T(0), T(1), cu, xi, eta, g.phi, t, v);
@@ -550,8 +612,23 @@ namespace kinosteer
             const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
             // t = ∠(−η, ξ) ≥ 0; v = ∠(P·e^{i(π/2 − φ)}) ≤ 0, e^{i(π/2 − φ)} = s + ic.
             const T c = 1.0 - g.m;
-            if (!angleMaybeNonNegative(-eta, xi) || !angleMaybeNonPositive(-eta * g.s - xi * c, -eta * c + xi * g.s))
+            const T vx = -eta * g.s - xi * c, vy = -eta * c + xi * g.s;
+            if (!angleMaybeNonNegative(-eta, xi) || !angleMaybeNonPositive(vx, vy))
                 return false;
+            if constexpr (Sink::kCostOnly)
+            {
+                // Plain cost only: when both sines are surely nonzero, t ∈ (0, π) and
+                // v ∈ (−π, 0) (by more than 1e-8), both are accepted below, and t − v ∈ (0, 2π)
+                // with t − v ≡ φ − π/2 is wrapTwoPi(φ − π/2): the length π/2 + |u| + t − v
+                // needs no arctangent. (A weighted cost needs t and v apart: they are driven
+                // in different gears.)
+                if (sink.model.plain && !angleMaybeNonPositive(-eta, xi) && !angleMaybeNonNegative(vx, vy))
+                {
+                    const T q = wrapPiT(g.phi - RealPi<T>::half);
+                    out[0] = q < 0 ? q + RealPi<T>::two : q, out[1] = -RealPi<T>::half, out[2] = u, out[3] = 0;
+                    return true;
+                }
+            }
             const T t = atan2T(xi, -eta);
             if (t < -Z)
                 return false;
@@ -629,10 +706,18 @@ namespace kinosteer
             const T c = 1.0 - g.m;
             const Goal<T> b{g.x * c + g.y * g.s, g.x * g.s - g.y * c, g.phi, g.s, g.m};
             const Shared<T> sb(b, heading, false);
-            fourWays<T, Sink, lpRmL<T, Sink>>(sink, g, sg, tLRL, 3, F::CCC, false);
-            fourWays<T, Sink, lpRmL<T, Sink>>(sink, b, sb, tLRL, 3, F::CCC, true);
-            fourWays<T, Sink, lpRupLumRm<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
-            fourWays<T, Sink, lpRumLumRp<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
+            // The CCC and CCCC formulas reject every image at their first test when the goal
+            // is far (|A| > 4, |B| > 2, |B|² > 20 in both pairs of images); the same tests on
+            // the shared quantities skip the four images at once (exactly the same decisions).
+            const auto anyBelow = [](const T *v, double lim) { return v[0] <= lim || v[1] <= lim; };
+            if (anyBelow(sg.a2, 16.0 + kContactSlack))
+                fourWays<T, Sink, lpRmL<T, Sink>>(sink, g, sg, tLRL, 3, F::CCC, false);
+            if (anyBelow(sb.a2, 16.0 + kContactSlack))
+                fourWays<T, Sink, lpRmL<T, Sink>>(sink, b, sb, tLRL, 3, F::CCC, true);
+            if (anyBelow(sg.bb2, 4.0 + 1e-9))
+                fourWays<T, Sink, lpRupLumRm<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
+            if (anyBelow(sg.b4, 16.0))
+                fourWays<T, Sink, lpRumLumRp<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
             fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, g, sg, tLRSL, 4, F::CCSC, false);
             fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, g, sg, tLRSR, 4, F::CCSC, false);
             fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, b, sb, tLRSL, 4, F::CCSC, true);
@@ -689,22 +774,31 @@ namespace kinosteer
             bool coincident;
         };
 
-        Local normalize(const Pose2 &from, const Pose2 &to, double rho)
+        /// @p invRho = 1/ρ: a multiplication instead of two divisions on the critical path
+        /// (1/ρ itself does not depend on the poses, so it overlaps the frame change).
+        Local normalize(const Pose2 &from, const Pose2 &to, double invRho)
         {
             if (!isFinite(from) || !isFinite(to))
             {
                 requireFinite(from, "Reeds-Shepp start");
                 requireFinite(to, "Reeds-Shepp goal");
             }
-            const Pose2 l = toLocalFrame(from, to);
-            const double phi = wrapPi(l.theta);
-            double sphi, omc;
-            sinOmc(phi, sphi, omc);
-            Local out{Goal<double>{l.x / rho, l.y / rho, phi, sphi, omc}, false};
+            const LocalGoal l = toLocalGoal(from, to);
+            const double phi = l.phi;
+            Local out{Goal<double>{l.x * invRho, l.y * invRho, phi, l.sphi, l.omc}, false};
             out.coincident = std::fabs(out.goal.x) <= ReedsSheppSteering::kCoincident &&
                              std::fabs(out.goal.y) <= ReedsSheppSteering::kCoincident &&
                              std::fabs(phi) <= ReedsSheppSteering::kCoincident;
             return out;
+        }
+
+        /// Lower bound of every word's normalized length: the Euclidean distance and the
+        /// total turning @p turning (minus margins).
+        double floorBound(const Goal<double> &g, double turning)
+        {
+            const double d2 = g.x * g.x + g.y * g.y;
+            const double d = d2 < 1e300 ? std::sqrt(d2) : std::hypot(g.x, g.y);
+            return std::max(turning, d * (1.0 - kBoundMargin));
         }
     }  // namespace
 
@@ -724,7 +818,7 @@ namespace kinosteer
 
     ReedsSheppPath ReedsSheppSteering::solve(const Pose2 &from, const Pose2 &to) const
     {
-        const Local l = normalize(from, to, rho_);
+        const Local l = normalize(from, to, 1.0 / rho_);
         if (l.coincident)
         {
             ReedsSheppPath p;
@@ -734,17 +828,27 @@ namespace kinosteer
         BestSink sink;
         sink.model = model(weights_, rho_);
         sink.turning = std::max(0.0, std::fabs(l.goal.phi) - kBoundMargin);
-        const double d2 = l.goal.x * l.goal.x + l.goal.y * l.goal.y;
-        const double d = d2 < 1e300 ? std::sqrt(d2) : std::hypot(l.goal.x, l.goal.y);
-        sink.floor = std::max(sink.turning, d * (1.0 - kBoundMargin));
+        sink.floor = floorBound(l.goal, sink.turning);
         evaluate(l.goal, sink);
         return toPath(sink.cand, sink.best, rho_);
+    }
+
+    double ReedsSheppSteering::distance(const Pose2 &from, const Pose2 &to) const
+    {
+        const Local l = normalize(from, to, 1.0 / rho_);
+        if (l.coincident)
+            return 0.0;
+        CostSink sink;
+        sink.model = model(weights_, rho_);
+        sink.floor = floorBound(l.goal, std::max(0.0, std::fabs(l.goal.phi) - kBoundMargin));
+        evaluate(l.goal, sink);
+        return sink.best * rho_;
     }
 
     std::size_t ReedsSheppSteering::candidates(const Pose2 &from, const Pose2 &to,
                                                std::array<ReedsSheppPath, kReedsSheppMaxCandidates> &out) const
     {
-        const Local l = normalize(from, to, rho_);
+        const Local l = normalize(from, to, 1.0 / rho_);
         if (l.coincident)
         {
             out[0] = ReedsSheppPath{};

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -96,4 +97,61 @@ TEST(FastMath, SinCosAndOneMinusCos)
     double s, c;
     fastSinCos(1e9, s, c);
     EXPECT_NEAR(s, std::sin(1e9), 1e-15);
+}
+
+namespace
+{
+    /// |a − b| in units of the last place of b (b ≠ 0): the distance in representable doubles.
+    double ulpError(double a, double b)
+    {
+        return std::fabs(a - b) / (std::nextafter(std::fabs(b), INFINITY) - std::fabs(b));
+    }
+}
+
+TEST(FastMath, SinCosWithinTwoUlpOnMinusPiToPi)
+{
+    // Quadrant kernels (sinCosPi, sinOmc, sinCosOmc): at most 2 ulp of the exact result,
+    // checked against glibc (itself < 1 ulp) as ≤ 2.5 ulp; near the zeros of sin and cos
+    // (±π/2, ±π, 0) the result is tiny and the bound is relative to it.
+    std::mt19937_64 rng(test::seed(104));
+    std::uniform_real_distribution<double> u(-kPi, kPi), e(-20.0, 0.0);
+    double worstS = 0.0, worstC = 0.0;
+    auto check = [&](double x) {
+        double s, c, s2, c2, omc;
+        sinCosPi(x, s, c);
+        sinCosOmc(x, s2, c2, omc);
+        ASSERT_EQ(s, s2) << x;
+        ASSERT_EQ(c, c2) << x;
+        const double es = std::sin(x) == 0.0 ? std::fabs(s) : ulpError(s, std::sin(x));
+        const double ec = ulpError(c, std::cos(x));
+        worstS = std::max(worstS, es);
+        worstC = std::max(worstC, ec);
+        ASSERT_LE(es, 2.5) << "sin, x=" << x;
+        ASSERT_LE(ec, 2.5) << "cos, x=" << x;
+        double so, oo;
+        sinOmc(x, so, oo);
+        ASSERT_EQ(so, s) << x;
+        ASSERT_EQ(oo, omc) << x;
+        const double h = std::sin(0.5 * x);
+        ASSERT_LE(ulpError(omc, 2.0 * h * h), 4.0) << "1 - cos, x=" << x;
+    };
+    for (std::size_t i = 0; i < test::scaled(2000000); ++i)
+        check(u(rng));
+    // Next to the quadrant boundaries (±π/4, ±3π/4) and the zeros (0, ±π/2, ±π).
+    for (int k = -4; k <= 4; ++k)
+        for (int j = 0; j < 20000; ++j)
+        {
+            const double d = std::pow(10.0, e(rng)) * (j % 2 ? 1.0 : -1.0);
+            const double x = std::clamp(k * 0.25 * kPi + d, -kPi, kPi);
+            if (x != 0.0)
+                check(x);
+        }
+    for (double x : {kPi, -kPi, kHalfPi, -kHalfPi, std::nextafter(kPi, 0.0), std::nextafter(kHalfPi, 0.0), 1e-300})
+        check(x);
+    double s, c, omc;
+    sinCosOmc(0.0, s, c, omc);
+    EXPECT_EQ(s, 0.0);
+    EXPECT_EQ(c, 1.0);
+    EXPECT_EQ(omc, 0.0);
+    std::cout << "[ sincos   ] worst error sin " << worstS << " ulp, cos " << worstC << " ulp\n";
 }

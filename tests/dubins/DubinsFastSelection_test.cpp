@@ -65,3 +65,80 @@ TEST(DubinsFastSelection, SnappedWordDoesNotUndercutTheSplit)
         }
     }
 }
+
+TEST(DubinsFastSelection, SignTestAndPruningBoundaries)
+{
+    // distance() and solve() take LSL/RSR lengths from sign tests (t ≤ W decided by the half
+    // planes of A and e^{iφ} and the sign of A × e^{iφ}), fall back to arctangents within
+    // 1e-9 of a boundary, and prune LSR/RSL/CCC against the exact outer lengths. Goals placed
+    // on and around each switch of those rules, at several radii and offsets from 0 to 1e-6
+    // on both sides: the result must equal the brute force over all six words.
+    std::mt19937_64 rng(test::seed(77002));
+    std::uniform_real_distribution<double> ang(-kPi, kPi), len(0.0, 12.0);
+    std::array<DubinsPath, 6> all;
+    std::size_t cases = 0;
+    const double offsets[] = {0.0, 1e-13, -1e-13, 1e-11, -1e-11, 1e-9, -1e-9, 3e-9, -3e-9, 1e-7, -1e-7, 1e-6, -1e-6};
+    for (double rho : {1.0, 0.3, 2.5, 40.0})
+    {
+        const DubinsSteering dub(rho);
+        auto check = [&](const Pose2 &from, const Pose2 &local, const char *kind) {
+            const Pose2 to = test::fromLocal(from, local);
+            const test::PosePair p{from, to, kind};
+            const double tol = 1e-9 * test::scale(p, rho);
+            const std::size_t n = dub.candidates(from, to, all);
+            double brute = all[0].length();
+            for (std::size_t i = 1; i < n; ++i)
+                brute = std::min(brute, all[i].length());
+            const double fast = dub.distance(from, to);
+            const DubinsPath path = dub.solve(from, to);
+            ASSERT_NEAR(fast, brute, tol) << kind << " rho=" << rho << " " << toString(from) << " -> " << toString(to);
+            ASSERT_NEAR(path.length(), fast, tol) << kind << " rho=" << rho << " " << toString(from) << " -> "
+                                                  << toString(to);
+            ASSERT_LE(test::poseError(endPose(from, path.path), to, rho), tol)
+                << kind << " rho=" << rho << " " << toString(from) << " -> " << toString(to);
+            ++cases;
+        };
+        for (int i = 0; i < 300; ++i)
+        {
+            const Pose2 from = test::randomPose(rng, 10.0 * rho);
+            const double phi = ang(rng), d = len(rng);
+            for (double e : offsets)
+            {
+                // sin φ = 0: φ at 0 and ±π (W at the wrap boundary).
+                for (double ph : {0.0, kPi, -kPi})
+                    check(from, Pose2{d * std::cos(phi) * rho, d * std::sin(phi) * rho, ph + e}, "phi-boundary");
+                // A_y = 0 (LSL) / A'_y = 0 (RSR): y = 1 − cos φ or −(1 − cos φ), in units of ρ.
+                const double omc = 1.0 - std::cos(phi);
+                for (double side : {1.0, -1.0})
+                    check(from, Pose2{(d - 6.0) * rho, (side * omc + e) * rho, phi}, "A-on-axis");
+                // A ∥ e^{iφ} (A × e^{iφ} = 0): the goal's left circle centre ahead of the start's
+                // along φ, i.e. straight LSL with t = 0 or t = W (and the RSR mirror).
+                for (double side : {1.0, -1.0})
+                {
+                    const double cx = (d + e) * std::cos(phi), cy = (d + e) * std::sin(phi);
+                    // A = (x − sin φ, y − 1 + cos φ) for LSL; mirrored for RSR.
+                    const double x = cx + std::sin(phi), y = side * (cy + 1.0 - std::cos(phi));
+                    check(from, Pose2{x * rho, y * rho, side * phi}, "A-parallel");
+                }
+                // LSR/RSL tangent existence: |B| = 2 (the circles touch), u = 0.
+                for (double side : {1.0, -1.0})
+                {
+                    const double bx = (2.0 + e) * std::cos(phi), by = (2.0 + e) * std::sin(phi);
+                    // B = (x + sin φ', y − 1 − cos φ') with φ' the goal heading.
+                    const double ph = ang(rng);
+                    check(from, Pose2{(bx - std::sin(ph)) * rho, side * (by + 1.0 + std::cos(ph)) * rho, side * ph},
+                          "inner-touch");
+                }
+                // CCC existence: |A| = 4 (the middle circle just fits).
+                for (double side : {1.0, -1.0})
+                {
+                    const double ax = (4.0 + e) * std::cos(phi), ay = (4.0 + e) * std::sin(phi);
+                    const double ph = ang(rng);
+                    check(from, Pose2{(ax + std::sin(ph)) * rho, side * (ay + 1.0 - std::cos(ph)) * rho, side * ph},
+                          "ccc-limit");
+                }
+            }
+        }
+    }
+    EXPECT_EQ(cases, 4u * 300u * 13u * 11u);
+}

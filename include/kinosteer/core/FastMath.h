@@ -1,6 +1,6 @@
 #pragma once
 /// @file FastMath.h
-/// Double-precision arctangent, arcsine and arccosine for the steering hot paths.
+/// Double-precision arctangent, arcsine, arccosine, sine and cosine for the steering hot paths.
 ///
 /// A Reeds–Shepp distance evaluates dozens of arctangents; glibc's correctly rounded
 /// atan2 spends most of a call's time there. These versions reduce the argument to
@@ -62,56 +62,109 @@ namespace kinosteer
 
     namespace detail
     {
-        /// sin g and 1 − cos g for |g| ≤ π/4: Taylor series to g¹⁷ and g¹⁸ (truncation
-        /// below 1e-19); 1 − cos g is summed directly, so it keeps full relative accuracy.
-        inline void sinOmcQuarter(double g, double &s, double &omc)
+        /// sin r and 1 − cos r for |r| ≤ π/4 (a rounding beyond is harmless), with the
+        /// minimax polynomials of fdlibm's __kernel_sin / __kernel_cos (Sun Microsystems
+        /// 1993, freely redistributable): |sin r / r − (1 + z·S(z))| < 2⁻⁵⁸ and
+        /// |cos r − (1 − z/2 + z²·C(z))| < 2⁻⁵⁸, z = r². 1 − cos r = z/2 − z²·C(z) is
+        /// evaluated directly, so it keeps its relative accuracy for small r. A template so
+        /// that the two-lane version below runs the very same operations.
+        template <class T>
+        inline void sinOmcKernel(T r, T &s, T &omc)
         {
-            const double z = g * g;
-            s = g * (1.0 + z * (-0.16666666666666666 + z * (0.0083333333333333332 + z * (-0.00019841269841269841 +
-                z * (2.7557319223985893e-06 + z * (-2.505210838544172e-08 + z * (1.6059043836821613e-10 +
-                z * (-7.6471637318198164e-13 + z * (2.8114572543455206e-15 + z * -8.2206352466243295e-18)))))))));
-            omc = z * (0.5 + z * (-0.041666666666666664 + z * (0.0013888888888888889 + z * (-2.4801587301587302e-05 +
-                  z * (2.7557319223985888e-07 + z * (-2.08767569878681e-09 + z * (1.1470745597729725e-11 +
-                  z * (-4.7794773323873853e-14 + z * (1.5619206968586225e-16 + z * -4.1103176233121648e-19)))))))));
+            const T z = r * r;
+            s = r + r * z *
+                        (-1.66666666666666324348e-01 +
+                         z * (8.33333333332248946124e-03 +
+                              z * (-1.98412698298579493134e-04 +
+                                   z * (2.75573137070700676789e-06 +
+                                        z * (-2.50507602534068634195e-08 + z * 1.58969099521155010221e-10)))));
+            omc = 0.5 * z - z * z *
+                                (4.16666666666666019037e-02 +
+                                 z * (-1.38888888888741095749e-03 +
+                                      z * (2.48015872894767294178e-05 +
+                                           z * (-2.75573143513906633035e-07 +
+                                                z * (2.08757232129817482790e-09 + z * -1.13596475577881948265e-11)))));
         }
 
-        /// sin h, cos h and 1 − cos h for |h| ≤ π/2. Past ±π/4 the complement g = ±π/2 − h
-        /// is used (sin h = ±cos g = ±(1 − (1 − cos g))), so sin h near ±1 is exact to an ulp.
-        inline void sinCosOmcHalf(double h, double &s, double &c, double &omc)
+        /// k = the integer nearest to x·2/π (|x| ≲ 4).
+        inline int quarterIndex(double x)
         {
-            if (h >= -0.25 * kPi && h <= 0.25 * kPi)
-            {
-                sinOmcQuarter(h, s, omc);
-                c = 1.0 - omc;
-                return;
-            }
-            const double sign = h > 0.0 ? 1.0 : -1.0;
-            double sg, og;
-            sinOmcQuarter(sign * kHalfPi - h, sg, og);
-            s = sign * (1.0 - og);
-            c = sign * sg;
-            omc = 1.0 - c;
+            const double fk = x * 0.63661977236758134308;  // 2/π
+            return static_cast<int>(fk + std::copysign(0.5, fk));
         }
+
+        /// r = x − k·π/2 ∈ [−π/4, π/4] (to rounding). π/2 is split in three parts (fdlibm's
+        /// pio2_1, pio2_2, pio2_2t; the first two have 33 significant bits, so k·part is
+        /// exact): r is exact to about an ulp of r plus 10⁻³⁶, even next to the zeros of sin
+        /// and cos at ±π/2 and ±π.
+        template <class T>
+        inline T reduceQuarter(T x, T dk)
+        {
+            return ((x - dk * 1.57079632673412561417e+00) - dk * 6.07710050630396597660e-11) -
+                   dk * 2.02226624879595063154e-21;
+        }
+
+        /// Quadrant tables: with S = sin r, O = 1 − cos r, C = 1 − O, x = r + q·π/2:
+        /// sin x = a·S + b·C, cos x = c·S + d·C, 1 − cos x = e + f·S + g·O. Multiplying by
+        /// 0 and ±1 and adding 0 are exact, so the selection is branch-free and exact.
+        inline constexpr double kQuadSin[4][2] = {{1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+        inline constexpr double kQuadCos[4][2] = {{0, 1}, {-1, 0}, {0, -1}, {1, 0}};
+        inline constexpr double kQuadOmc[4][3] = {{0, 0, 1}, {1, 1, 0}, {2, 0, -1}, {1, -1, 0}};
+
+        /// Two doubles in one SSE2 register (GCC/Clang vector extension).
+        typedef double V2 __attribute__((vector_size(16)));
     }  // namespace detail
 
-    /// sin x and 1 − cos x for |x| ≤ π, from h = x/2: sin x = 2 sin h cos h and
-    /// 1 − cos x = 2 sin² h (no cancellation for small x). Error < 5e-16 (tested).
-    inline void sinOmc(double x, double &s, double &omc)
+    /// sin x, cos x and 1 − cos x for |x| ≤ π (a little beyond is fine): quadrant
+    /// reduction and the kernels above, error ≤ 2 ulp (tested, 1 ulp seen against glibc);
+    /// 1 − cos x has no cancellation for small x.
+    inline void sinCosOmc(double x, double &s, double &c, double &omc)
     {
-        double sh, ch, oh;
-        detail::sinCosOmcHalf(0.5 * x, sh, ch, oh);
-        s = 2.0 * sh * ch;
-        omc = 2.0 * sh * sh;
+        const int k = detail::quarterIndex(x);
+        const int q = k & 3;
+        double S, O;
+        detail::sinOmcKernel(detail::reduceQuarter(x, static_cast<double>(k)), S, O);
+        const double C = 1.0 - O;
+        s = detail::kQuadSin[q][0] * S + detail::kQuadSin[q][1] * C;
+        c = detail::kQuadCos[q][0] * S + detail::kQuadCos[q][1] * C;
+        omc = detail::kQuadOmc[q][0] + detail::kQuadOmc[q][1] * S + detail::kQuadOmc[q][2] * O;
     }
 
-    /// sin x and cos x for |x| ≤ π (cos from 2cos²h − 1 past ±π/2, where 1 − (1 − cos x)
-    /// would lose digits).
+    /// sin x and 1 − cos x for |x| ≤ π (see sinCosOmc).
+    inline void sinOmc(double x, double &s, double &omc)
+    {
+        double c;
+        sinCosOmc(x, s, c, omc);
+    }
+
+    /// sin x and cos x for |x| ≤ π (see sinCosOmc).
     inline void sinCosPi(double x, double &s, double &c)
     {
-        double sh, ch, oh;
-        detail::sinCosOmcHalf(0.5 * x, sh, ch, oh);
-        s = 2.0 * sh * ch;
-        c = oh < 0.25 ? 1.0 - 2.0 * sh * sh : 2.0 * ch * ch - 1.0;
+        double omc;
+        sinCosOmc(x, s, c, omc);
+    }
+
+    /// sin a, cos a and sin b, 1 − cos b for |a|, |b| ≤ π: the kernels of sinCosOmc run side
+    /// by side in the two lanes of one register, so the results are bitwise those of
+    /// sinCosPi(a) and sinOmc(b) at about the cost of one. (The frame change of a car solver
+    /// needs exactly these: the start heading and the relative heading.)
+    inline void sinCosAndSinOmc(double a, double b, double &sa, double &ca, double &sb, double &omcb)
+    {
+        using detail::V2;
+        const int ka = detail::quarterIndex(a), kb = detail::quarterIndex(b);
+        const V2 x = {a, b};
+        const V2 dk = {static_cast<double>(ka), static_cast<double>(kb)};
+        V2 S, O;
+        detail::sinOmcKernel(detail::reduceQuarter(x, dk), S, O);
+        const V2 C = 1.0 - O;
+        const int qa = ka & 3, qb = kb & 3;
+        const V2 s1 = {detail::kQuadSin[qa][0], detail::kQuadSin[qb][0]};
+        const V2 s2 = {detail::kQuadSin[qa][1], detail::kQuadSin[qb][1]};
+        const V2 sv = s1 * S + s2 * C;
+        sa = sv[0];
+        sb = sv[1];
+        ca = detail::kQuadCos[qa][0] * S[0] + detail::kQuadCos[qa][1] * C[0];
+        omcb = detail::kQuadOmc[qb][0] + detail::kQuadOmc[qb][1] * S[1] + detail::kQuadOmc[qb][2] * O[1];
     }
 
     /// sin and cos of a finite @p x; arguments beyond ±π are reduced by multiples of 2π
@@ -134,6 +187,26 @@ namespace kinosteer
             x = (x - k * kTwoPiHi) - k * kTwoPiLo;
         }
         sinCosPi(x, s, c);
+    }
+
+    /// sin x and 1 − cos x of a finite @p x of any size: sinOmc after reducing by multiples
+    /// of 2π (Cody–Waite, exact for |x| < 1e5; larger arguments fall back to the C library).
+    inline void sinOmcAny(double x, double &s, double &omc)
+    {
+        if (!(x >= -kPi && x <= kPi))
+        {
+            if (!(std::fabs(x) < 1e5))
+            {
+                s = std::sin(x);
+                omc = 1.0 - std::cos(x);
+                return;
+            }
+            constexpr double kTwoPiHi = 6.2831853069365025;     // 0x1.921fb544p+2
+            constexpr double kTwoPiLo = 2.430840202602477e-10;  // 2π − kTwoPiHi
+            const double k = std::nearbyint(x * (1.0 / kTwoPi));
+            x = (x - k * kTwoPiHi) - k * kTwoPiLo;
+        }
+        sinOmc(x, s, omc);
     }
 
     /// asin(v) for v ∈ [−1, 1] (clamped), via atan2(v, √(1 − v²)).

@@ -67,4 +67,29 @@ namespace kinosteer
         fastSinCos(start.theta, s, c);
         return Pose2{c * dx + s * dy, -s * dx + c * dy, goal.theta - start.theta};
     }
+
+    /// A goal in the frame of a start pose, as the car solvers use it: position (metres),
+    /// relative heading φ ∈ [−π, π) and its sin φ and 1 − cos φ (without cancellation).
+    struct LocalGoal
+    {
+        double x, y, phi, sphi, omc;
+    };
+
+    /// toLocalFrame(@p start, @p goal) with the heading wrapped and its sine and 1 − cos:
+    /// the sin/cos of the start heading and of φ come from one two-lane evaluation.
+    inline LocalGoal toLocalGoal(const Pose2 &start, const Pose2 &goal)
+    {
+        const double dx = goal.x - start.x;
+        const double dy = goal.y - start.y;
+        const double phi = wrapPi(goal.theta - start.theta);
+        double s, c, sphi, omc;
+        if (start.theta >= -kPi && start.theta <= kPi)
+            sinCosAndSinOmc(start.theta, phi, s, c, sphi, omc);
+        else
+        {
+            fastSinCos(start.theta, s, c);
+            sinOmc(phi, sphi, omc);
+        }
+        return LocalGoal{c * dx + s * dy, -s * dx + c * dy, phi, sphi, omc};
+    }
 }  // namespace kinosteer

@@ -84,8 +84,11 @@ namespace kinosteer
         /// @throws std::invalid_argument if a pose is not finite.
         ReedsSheppPath solve(const Pose2 &from, const Pose2 &to) const;
 
-        /// Cost of the best path (= its length with default weights).
-        double distance(const Pose2 &from, const Pose2 &to) const { return solve(from, to).cost; }
+        /// Cost of the best path (= its length with default weights): solve(from, to).cost
+        /// without building the path (equal to within 1e-14 relative: solve() breaks
+        /// near-ties by the last segment, see ReedsSheppSteering.cpp).
+        /// @throws std::invalid_argument if a pose is not finite.
+        double distance(const Pose2 &from, const Pose2 &to) const;
 
         /// Every valid candidate, cheapest first. Returns the count written into @p out.
         std::size_t candidates(const Pose2 &from, const Pose2 &to,
@@ -102,6 +105,7 @@ namespace kinosteer
 
         // --- the Steering concept of SE2SteeringStateSpace
         double cost(const ReedsSheppPath &p) const { return p.cost; }
+        double cost(const Pose2 &from, const Pose2 &to) const { return distance(from, to); }
         double length(const ReedsSheppPath &p) const { return p.length(); }
         Pose2 sample(const Pose2 &from, const ReedsSheppPath &p, double fraction) const
         {
