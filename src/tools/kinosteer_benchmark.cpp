@@ -13,6 +13,8 @@
 #include <string>
 
 #include "kinosteer/harness/BenchmarkRunner.h"
+#include "kinosteer/harness/Planners.h"
+#include "kinosteer/harness/PluginLoader.h"
 #include "kinosteer/harness/Report.h"
 
 using namespace kinosteer::harness;
@@ -22,6 +24,7 @@ namespace
     const char *kUsage =
         "usage: kinosteer_benchmark CONFIG.cfg [--output DIR] [--resource-path DIRS] [--plugin-path DIRS]\n"
         "                           [--run-count N] [--time-limit S] [--seed N] [--shard K/N] [--jobs J] [--quiet] [--check]\n"
+        "       kinosteer_benchmark --list-systems | --list-keys SYSTEM | --list-planners [--plugin-path DIRS]\n"
         "Runs every [planner] of CONFIG in the sampled and analytical connection modes and writes\n"
         "DIR/<name>.log (OMPL benchmark log), DIR/<name>.paths (the world and best paths, for\n"
         "kinosteer_report), DIR/report.html and DIR/summary.json.\n"
@@ -41,11 +44,53 @@ namespace
             usage(opt + " needs a whole number >= 0, got '" + v + "'");
         return n;
     }
+    /// --list-systems: every plugin found, with its description.
+    int listSystems(const std::string &pluginPath)
+    {
+        const PluginLoader loader(pluginPath);
+        for (const auto &name : loader.available())
+        {
+            try
+            {
+                std::cout << name << "\t" << loader.load(name)->system().description() << "\n";
+            }
+            catch (const PluginError &e)
+            {
+                std::cout << name << "\t(cannot be loaded: " << e.what() << ")\n";
+            }
+        }
+        return 0;
+    }
+
+    /// --list-keys SYSTEM: the [problem] keys the system reads.
+    int listKeys(const std::string &pluginPath, const std::string &system)
+    {
+        const auto loaded = PluginLoader(pluginPath).load(system);
+        std::cout << system << ": " << loaded->system().description() << "\n";
+        for (const auto &k : loaded->system().keys())
+            std::cout << "  " << k.key << "\t" << k.help << "\n";
+        return 0;
+    }
+
+    /// --list-planners: the [planner] names and the variants each runs as.
+    int listPlanners()
+    {
+        for (const auto &name : knownPlanners())
+        {
+            std::cout << name;
+            for (ConnectionMode m : {ConnectionMode::Sampled, ConnectionMode::Analytical})
+                for (const auto &v : plannerVariants(name, m))
+                    std::cout << "\t" << v.label << (v.needsSymmetry ? " (symmetric systems only)" : "");
+            std::cout << "\n";
+        }
+        return 0;
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::string config, output;
+    std::string config, output, listKeysOf;
+    bool listSystemsWanted = false, listPlannersWanted = false;
     BenchmarkOptions opt;
     opt.progress = isatty(STDERR_FILENO) != 0;
     for (int i = 1; i < argc; ++i)
@@ -73,6 +118,12 @@ int main(int argc, char **argv)
             opt.seed = number(a, value());
         else if (a == "--jobs")
             opt.jobs = static_cast<unsigned int>(std::max(1L, number(a, value())));
+        else if (a == "--list-systems")
+            listSystemsWanted = true;
+        else if (a == "--list-keys")
+            listKeysOf = value();
+        else if (a == "--list-planners")
+            listPlannersWanted = true;
         else if (a == "--check")
             opt.checkOnly = true;
         else if (a == "--quiet")
@@ -105,6 +156,20 @@ int main(int argc, char **argv)
             config = a;
         else
             usage("more than one config given");
+    }
+    try
+    {
+        if (listSystemsWanted)
+            return listSystems(opt.pluginPath);
+        if (!listKeysOf.empty())
+            return listKeys(opt.pluginPath, listKeysOf);
+        if (listPlannersWanted)
+            return listPlanners();
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "kinosteer_benchmark: error: " << e.what() << "\n";
+        return 1;
     }
     if (config.empty())
         usage("no config file given");
