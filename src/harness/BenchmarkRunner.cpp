@@ -12,6 +12,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <poll.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -880,39 +881,39 @@ namespace kinosteer::harness
                 close(fds[1]);
                 running.push_back({pid, fds[0], job, "", std::chrono::steady_clock::now()});
             }
-            // Read whatever is available; stop children far past their time limit.
-            for (std::size_t i = 0; i < running.size();)
+            // Wait for output from any child at once (a child that finishes is reaped at
+            // once, whichever it is); stop children far past their time limit.
+            std::vector<pollfd> fds(running.size());
+            for (std::size_t i = 0; i < running.size(); ++i)
+                fds[i] = pollfd{running[i].fd, POLLIN, 0};
+            poll(fds.data(), fds.size(), 20);
+            std::vector<bool> closed(running.size(), false), killed(running.size(), false);
+            for (std::size_t i = 0; i < running.size(); ++i)
             {
                 Child &c = running[i];
-                char buf[65536];
-                fd_set set;
-                FD_ZERO(&set);
-                FD_SET(c.fd, &set);
-                timeval tv{0, 20000};
-                bool closed = false, killed = false;
-                if (select(c.fd + 1, &set, nullptr, nullptr, &tv) > 0)
+                if (fds[i].revents & (POLLIN | POLLHUP | POLLERR))
                 {
+                    char buf[65536];
                     const ssize_t n = read(c.fd, buf, sizeof buf);
                     if (n > 0)
                         c.text.append(buf, static_cast<std::size_t>(n));
                     else
-                        closed = true;
+                        closed[i] = true;
                 }
                 const double age = std::chrono::duration<double>(std::chrono::steady_clock::now() - c.started).count();
-                if (!closed && age > 2.0 * pb.timeLimit + 30.0)
+                if (!closed[i] && age > 2.0 * pb.timeLimit + 30.0)
                 {
                     kill(c.pid, SIGKILL);
-                    closed = killed = true;
+                    closed[i] = killed[i] = true;
                 }
-                if (closed)
+            }
+            for (std::size_t i = running.size(); i-- > 0;)
+                if (closed[i])
                 {
-                    close(c.fd);
-                    reap(c, killed);
+                    close(running[i].fd);
+                    reap(running[i], killed[i]);
                     running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
                 }
-                else
-                    ++i;
-            }
         }
         if (opt.progress)
             std::cerr << "\n";
