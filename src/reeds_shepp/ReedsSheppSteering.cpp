@@ -463,7 +463,13 @@ namespace kinosteer
             const T px = bx * u - 2 * by, py = by * u + 2 * bx;
             // t = ∠P ≥ 0 and v = ∠(P·e^{−iφ}) ≥ 0.
             const T c = 1.0 - g.m;
-            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(px * c + py * g.s, py * c - px * g.s))
+            const T qx = px * c + py * g.s;
+            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(qx, py * c - px * g.s))
+                return false;
+            // Accepted t, v lie in [−Z, π]; a vector with negative x has its angle beyond π/2,
+            // so t + v ≥ π/2 per negative x-component (before the arctangent).
+            if ((px < 0 || qx < 0) &&
+                !sink.worth(u + (px < 0 ? RealPi<T>::half : T(0)) + (qx < 0 ? RealPi<T>::half : T(0)) - kBoundMargin))
                 return false;
             const T t = atan2T(py, px);
             if (t < -Z)
@@ -585,7 +591,14 @@ namespace kinosteer
             const T px = -2 * xi - r * eta, py = xi * r - 2 * eta;
             // t = ∠P ≥ 0; v = ∠(e^{i(φ − π/2)}·P̄) ≤ 0, e^{i(φ − π/2)} = s − ic.
             const T c = 1.0 - g.m;
-            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonPositive(g.s * px - c * py, -g.s * py - c * px))
+            const T vx = g.s * px - c * py;
+            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonPositive(vx, -g.s * py - c * px))
+                return false;
+            // Accepted t ∈ [−Z, π], v ∈ [−π, Z]: a negative x-component puts |angle| beyond
+            // π/2, so |t| + |v| ≥ π/2 per negative x-component (before the arctangent).
+            if ((px < 0 || vx < 0) &&
+                !sink.worth(RealPi<T>::half - u + (px < 0 ? RealPi<T>::half : T(0)) + (vx < 0 ? RealPi<T>::half : T(0)) -
+                            kBoundMargin))
                 return false;
             const T t = atan2T(py, px);
             if (t < -Z)
@@ -655,7 +668,13 @@ namespace kinosteer
             const T px = -2.0 * xi + (u - 4.0) * eta, py = (4.0 - u) * xi - 2.0 * eta;
             // t = ∠P ≥ 0 and v = ∠(P·e^{−iφ}) ≥ 0.
             const T c = 1.0 - g.m;
-            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(px * c + py * g.s, py * c - px * g.s))
+            const T qx = px * c + py * g.s;
+            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(qx, py * c - px * g.s))
+                return false;
+            // As in 8.2: accepted t, v ∈ [−Z, π], and each negative x-component adds π/2.
+            if ((px < 0 || qx < 0) &&
+                !sink.worth(RealPi<T>::pi - u + (px < 0 ? RealPi<T>::half : T(0)) + (qx < 0 ? RealPi<T>::half : T(0)) -
+                            kBoundMargin))
                 return false;
             const T t = wrapPiT(atan2T(py, px));
             if (t < -Z)

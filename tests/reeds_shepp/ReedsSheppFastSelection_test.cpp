@@ -168,3 +168,46 @@ TEST(ReedsSheppFastSelection, NearGoalsWhereCccAndCcccCompete)
         }
     }
 }
+
+TEST(ReedsSheppFastSelection, GoalsReachedByCcscc)
+{
+    // Goals at the end of L+ R−(π/2) S− L−(π/2) R+ paths (8.11, C|C[π/2]SC[π/2]|C) and of
+    // their time-flipped, reflected and reversed forms, with t, v ∈ [0, π/2] and |u| ∈
+    // [0, 2]: the region where 8.11 can be optimal, so its bounds before the arctangent
+    // (u, |wrapPi φ| and π/2 per negative x-component of the angle vectors) are checked
+    // against the brute force, plain and weighted.
+    std::mt19937_64 rng(test::seed(77006));
+    std::uniform_real_distribution<double> arc(0.0, kHalfPi), straight(0.0, 2.0), unit(0.0, 1.0);
+    std::array<ReedsSheppPath, kReedsSheppMaxCandidates> all;
+    for (double rho : {1.0, 0.3, 2.5, 40.0})
+    {
+        const ReedsSheppSteering costs[] = {ReedsSheppSteering(rho), ReedsSheppSteering(rho, ReedsSheppCost{2.5, 0.7 * rho}),
+                                            ReedsSheppSteering(rho, ReedsSheppCost{0.5, 0.0})};
+        for (std::size_t i = 0; i < test::scaled(20000); ++i)
+        {
+            const double sign = unit(rng) < 0.5 ? 1.0 : -1.0;
+            const bool reflect = unit(rng) < 0.5;
+            const SegmentType l = reflect ? SegmentType::Right : SegmentType::Left;
+            const SegmentType r = reflect ? SegmentType::Left : SegmentType::Right;
+            CarPath path;
+            path.radius = rho;
+            path.count = 5;
+            path.segments = {CarSegment{l, sign * arc(rng) * rho}, CarSegment{r, -sign * kHalfPi * rho},
+                             CarSegment{SegmentType::Straight, -sign * straight(rng) * rho},
+                             CarSegment{l, -sign * kHalfPi * rho}, CarSegment{r, sign * arc(rng) * rho}};
+            const Pose2 from = test::randomPose(rng, 10.0 * rho);
+            Pose2 to = endPose(from, path);
+            const test::PosePair p = unit(rng) < 0.5 ? test::PosePair{from, to, "ccscc"} : test::PosePair{to, from, "ccscc"};
+            const double tol = 1e-9 * test::scale(p, rho);
+            for (const ReedsSheppSteering &rs : costs)
+            {
+                rs.candidates(p.from, p.to, all);
+                ASSERT_NEAR(rs.distance(p.from, p.to), all[0].cost, tol)
+                    << "rho=" << rho << " w=" << rs.costWeights().reverseWeight << " " << toString(p.from) << " -> "
+                    << toString(p.to);
+                ASSERT_NEAR(rs.solve(p.from, p.to).cost, all[0].cost, tol)
+                    << "solve rho=" << rho << " " << toString(p.from) << " -> " << toString(p.to);
+            }
+        }
+    }
+}

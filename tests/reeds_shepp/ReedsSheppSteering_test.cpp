@@ -1,6 +1,7 @@
 // Property tests of the Reeds–Shepp solver: ends at the goal, never longer than OMPL
-// 1.5.2's path (where OMPL's reaches the goal), ≤ Dubins, symmetric, optimal sub-paths,
-// the short-straight-move bug of OMPL fixed, weighted costs, candidates, bad input.
+// 1.5.2's path (where OMPL's reaches the goal), ≤ Dubins (where Dubins' reaches it),
+// symmetric, optimal sub-paths, the short-straight-move bug of OMPL fixed, weighted costs,
+// candidates, bad input.
 
 #include <gtest/gtest.h>
 
@@ -9,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <vector>
 
 #include "CarCases.h"
 #include "TestSeed.h"
@@ -27,10 +29,19 @@ namespace
     // straight line, which misses the goal by up to ~1e-6 — such a path is no
     // connection to the goal, so it is listed, not compared.
     constexpr double kReach = 1e-12;
+    // A Dubins path counts as reaching the goal when, in the start's frame, it ends within
+    // 1e-12 of the problem's own size |x| + |y| + ρ|φ| plus 1e-14 of its length (an exact
+    // path there ends within ~1e-16 of both; in the world frame the poses' own rounding,
+    // ~1e-16·|position|, hides that on near pairs). DubinsSteering admits circles that touch to within 1e-12 ρ²: on
+    // near pairs its R+ S(0) L+ then misses the goal by ~1e-12·ρ — 3e-5 of a 3.4e-8 m
+    // problem — and is shorter than any path that reaches the goal by up to ~√(miss·ρ)
+    // (3.4e-8 m against 1.5e-5 m at ρ = 25). Such a path is listed, not compared: a
+    // Reeds–Shepp solver that matched it would break d(a, s) + d(s, b) = d(a, b).
+    constexpr double kDubinsReach = 1e-12, kDubinsRound = 1e-14;
 
     struct Stats
     {
-        std::size_t cases = 0, omplMisses = 0, omplLonger = 0;
+        std::size_t cases = 0, omplMisses = 0, omplLonger = 0, dubinsMisses = 0;
         double worstEnd = 0.0, worstOmplRatio = 1.0;
         std::map<std::string, std::size_t> omplMissKinds, omplLongerKinds;
     };
@@ -67,8 +78,21 @@ namespace
             st.worstOmplRatio = std::max(st.worstOmplRatio, op.length() / path.length());
         }
 
-        ASSERT_LE(path.length(), dub.distance(p.from, p.to) + tol) << "Reeds-Shepp <= Dubins: " << where();
         ASSERT_NEAR(rs.distance(p.to, p.from), path.length(), tol) << "symmetry: " << where();
+        // A Dubins path is a Reeds–Shepp path: RS ≤ Dubins wherever Dubins reaches the goal
+        // (checked in a's frame, see kDubinsReach).
+        {
+            const Pose2 origin{0.0, 0.0, 0.0};
+            const Pose2 goal = toLocalFrame(p.from, p.to);
+            const DubinsPath dp = dub.solve(origin, goal);
+            const double size = std::fabs(goal.x) + std::fabs(goal.y) + rho * std::fabs(goal.theta);
+            if (test::poseError(endPose(origin, dp.path), goal, rho) <= kDubinsReach * size + kDubinsRound * dp.length())
+            {
+                ASSERT_LE(rs.distance(origin, goal), dp.length() + tol) << "Reeds-Shepp <= Dubins: " << where();
+            }
+            else
+                ++st.dubinsMisses;
+        }
         // Sub-paths of an optimal path are optimal: d(a, s) + d(s, b) = d(a, b). Checked in
         // a's frame: a world pose 250 m from the origin is only known to ~3e-14 m, and near
         // the diagonal the distance grows like √ of the offset, which would amplify that
@@ -97,7 +121,8 @@ namespace
         std::cout << "; OMPL's path is longer in " << st.omplLonger << ":";
         for (const auto &[k, n] : st.omplLongerKinds)
             std::cout << " " << k << "=" << n;
-        std::cout << " (worst ratio " << st.worstOmplRatio << ")\n";
+        std::cout << " (worst ratio " << st.worstOmplRatio << "); Dubins' path misses the goal in " << st.dubinsMisses
+                  << "\n";
     }
 }  // namespace
 
@@ -137,6 +162,80 @@ TEST(ReedsSheppSteering, StructuredHardCases)
                 return;
         }
         report("structured rho=" + std::to_string(rho), st);
+    }
+}
+
+TEST(ReedsSheppSteering, NearPairWhereDubinsMissesTheGoal)
+{
+    // Found by the 10⁷-pair long run (StructuredHardCases, ρ = 25), where RS ≤ Dubins was
+    // asserted on every pair: Dubins returns R+ S(0) L+ of 3.42e-8 m, which misses the goal
+    // by 1.1e-12 m (its contact slack admits circles 1e-12 ρ² from touching); Reeds–Shepp
+    // returns L− R+ L+ R− of 1.5e-5 m, which reaches it. Offering that Dubins "path" as a
+    // Reeds–Shepp candidate breaks the split identity on the ρ = 1 structured near pairs,
+    // so the comparison is made only where Dubins reaches the goal (kDubinsReach). The
+    // pair, its reflections (y → −y, x → −x, both) and the swapped order, as given and with
+    // the local offset scaled by ρ/25, at several radii: exact end, symmetry, split
+    // identity, distance() = solve() = candidates()[0], plain and weighted.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const Pose2 a{4.520415975282674, 6.3537333272872161, 1.2597574706731534};
+    const Pose2 b{4.5204159857473742, 6.3537333598358465, 1.2597574706133867};
+    const Pose2 offset = toLocalFrame(a, b);
+    std::array<ReedsSheppPath, kReedsSheppMaxCandidates> all;
+    for (double rho : {1.0, 0.1, 3.7, 25.0})
+    {
+        const ReedsSheppSteering rs(rho);
+        const ReedsSheppSteering weighted(rho, ReedsSheppCost{2.5, 0.7 * rho});
+        const DubinsSteering dub(rho);
+        ompl::base::ReedsSheppStateSpace ompl(rho);
+        const double k = rho / 25.0;
+        const Pose2 bScaled = test::fromLocal(a, Pose2{offset.x * k, offset.y * k, offset.theta * k});
+        std::vector<PosePair> pairs;
+        for (const Pose2 &goal : {b, bScaled})
+        {
+            const auto reflectY = [](const Pose2 &q) { return Pose2{q.x, -q.y, -q.theta}; };
+            const auto reflectX = [](const Pose2 &q) { return Pose2{-q.x, q.y, wrapPi(kPi - q.theta)}; };
+            for (const PosePair &p : {PosePair{a, goal, "near-dubins"},
+                                      PosePair{reflectY(a), reflectY(goal), "near-dubins reflect-y"},
+                                      PosePair{reflectX(a), reflectX(goal), "near-dubins reflect-x"},
+                                      PosePair{reflectX(reflectY(a)), reflectX(reflectY(goal)), "near-dubins both"}})
+            {
+                pairs.push_back(p);
+                pairs.push_back({p.to, p.from, p.kind + " swapped"});
+            }
+        }
+        Stats st;
+        for (const auto &p : pairs)
+        {
+            const double tol = kRel * test::scale(p, rho);
+            checkPair(rs, dub, ompl, p, st);
+            if (HasFatalFailure())
+                return;
+            const std::string where = p.kind + " rho=" + std::to_string(rho);
+            const double d = rs.distance(p.from, p.to);
+            ASSERT_NEAR(d, rs.solve(p.from, p.to).cost, 1e-14 * test::scale(p, rho)) << where;
+            const std::size_t n = rs.candidates(p.from, p.to, all);
+            ASSERT_GE(n, 1u) << where;
+            ASSERT_NEAR(all[0].cost, d, 1e-14 * test::scale(p, rho)) << where;
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                if (i > 0)
+                {
+                    ASSERT_LE(all[i - 1].cost, all[i].cost) << where;
+                }
+                ASSERT_LE(test::poseError(endPose(p.from, all[i].path), p.to, rho), tol) << where << " " << all[i].path.word();
+            }
+            const ReedsSheppPath w = weighted.solve(p.from, p.to);
+            ASSERT_LE(test::poseError(endPose(p.from, w.path), p.to, rho), tol) << "weighted " << where;
+            ASSERT_NEAR(w.cost, weighted.pathCost(w.path), 1e-12 * test::scale(p, rho)) << "weighted " << where;
+            ASSERT_NEAR(weighted.distance(p.from, p.to), w.cost, 1e-12 * test::scale(p, rho)) << "weighted " << where;
+            ASSERT_GE(w.length(), d - tol) << "weighted " << where;
+        }
+        report("near-dubins rho=" + std::to_string(rho), st);
+        // The long run's pair: Dubins' path misses, so it is listed, not compared.
+        if (rho == 25.0)
+        {
+            EXPECT_GE(st.dubinsMisses, 1u);
+        }
     }
 }
 

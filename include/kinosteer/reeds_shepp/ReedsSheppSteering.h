@@ -18,7 +18,8 @@
 ///   part) already exceeds the best found are skipped before any arctangent;
 /// - the quantities the four images of a goal share (circle-centre norms and their roots,
 ///   heading terms) are computed once, and sign tests on the vectors whose angles are the
-///   arcs skip the arctangents whose result the sign slack would reject;
+///   arcs skip the arctangents whose result the sign slack would reject, and their quadrant
+///   (an accepted arc whose vector has x < 0 exceeds π/2) tightens the bounds of 8.2, 8.9, 8.11;
 /// - an optional cost L_forward + w_rev·L_reverse + w_cusp·cusps (ReedsSheppCost).
 
 #include <array>
