@@ -164,6 +164,19 @@ namespace kinosteer::collision
             }
             return best;
         }
+
+        /// Exact distance of two disjoint convex polygons (vertex–edge minimum).
+        double apartDistance(const std::vector<Vec2> &a, const std::vector<Vec2> &b)
+        {
+            double d2 = std::numeric_limits<double>::infinity();
+            for (std::size_t i = 0, n = a.size(), m = b.size(); i < n; ++i)
+                for (std::size_t j = 0; j < m; ++j)
+                {
+                    d2 = std::min(d2, pointSegmentDistance2(a[i], b[j], b[(j + 1) % m]));
+                    d2 = std::min(d2, pointSegmentDistance2(b[j], a[i], a[(i + 1) % n]));
+                }
+            return std::sqrt(d2);
+        }
     }  // namespace
 
     double penetrationDepth(const std::vector<Vec2> &a, const std::vector<Vec2> &b)
@@ -183,14 +196,7 @@ namespace kinosteer::collision
             return -depth;
         // Apart (or touching): for disjoint convex polygons the closest pair of points has a
         // vertex on one side, so the minimum of the vertex–edge distances is the distance.
-        double d2 = std::numeric_limits<double>::infinity();
-        for (std::size_t i = 0, n = a.size(), m = b.size(); i < n; ++i)
-            for (std::size_t j = 0; j < m; ++j)
-            {
-                d2 = std::min(d2, pointSegmentDistance2(a[i], b[j], b[(j + 1) % m]));
-                d2 = std::min(d2, pointSegmentDistance2(b[j], a[i], a[(i + 1) % n]));
-            }
-        return std::sqrt(d2);
+        return apartDistance(a, b);
     }
 
     double signedDistance(const std::vector<Vec2> &a, Vec2 c, double r)
@@ -304,19 +310,6 @@ namespace kinosteer::collision
             if (edgeSeparation(a, b, d, apart) == Separation::Far || edgeSeparation(b, a, d, apart) == Separation::Far)
                 return Separation::Far;
             return apart ? Separation::Near : Separation::Overlap;
-        }
-
-        /// Exact distance of two disjoint convex polygons (vertex–edge minimum).
-        double apartDistance(const std::vector<Vec2> &a, const std::vector<Vec2> &b)
-        {
-            double d2 = std::numeric_limits<double>::infinity();
-            for (std::size_t i = 0, n = a.size(), m = b.size(); i < n; ++i)
-                for (std::size_t j = 0; j < m; ++j)
-                {
-                    d2 = std::min(d2, pointSegmentDistance2(a[i], b[j], b[(j + 1) % m]));
-                    d2 = std::min(d2, pointSegmentDistance2(b[j], a[i], a[(i + 1) % n]));
-                }
-            return std::sqrt(d2);
         }
 
         /// True when the distance of two convex polygons is ≥ d.

@@ -554,25 +554,9 @@ TEST(SweptRegion, MultiPartFootprintAgreesWithReferenceClearance)
         w.bounds = {base.bounds.xmin * s, base.bounds.ymin * s, base.bounds.xmax * s, base.bounds.ymax * s};
         w.world.setBounds(w.bounds);
         for (const auto &r : base.rects)
-        {
-            const test::ref::Rect q{r.cx * s, r.cy * s, r.hl * s, r.hw * s, r.yaw};
-            w.world.addBox(q.cx, q.cy, 2 * q.hl, 2 * q.hw, q.yaw);
-            w.rects.push_back(q);
-            w.centres.push_back({q.cx, q.cy});
-            w.radii.push_back(std::hypot(q.hl, q.hw));
-            w.isDisc.push_back(false);
-            w.index.push_back(w.rects.size() - 1);
-        }
+            test::addRect(w, test::ref::Rect{r.cx * s, r.cy * s, r.hl * s, r.hw * s, r.yaw});
         for (const auto &d : base.discs)
-        {
-            const test::ref::Disc q{d.cx * s, d.cy * s, d.r * s};
-            w.world.addCircle(q.cx, q.cy, q.r);
-            w.discs.push_back(q);
-            w.centres.push_back({q.cx, q.cy});
-            w.radii.push_back(q.r);
-            w.isDisc.push_back(true);
-            w.index.push_back(w.discs.size() - 1);
-        }
+            test::addDisc(w, test::ref::Disc{d.cx * s, d.cy * s, d.r * s});
     }
     const CollisionChecker checker(w.world, parts);
     std::size_t clear = 0, blocked = 0;

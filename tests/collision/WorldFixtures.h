@@ -42,6 +42,17 @@ namespace kinosteer::test
         w.index.push_back(w.rects.size() - 1);
     }
 
+    /// Adds a disc to both the world and its exact reference.
+    inline void addDisc(RefWorld &w, const ref::Disc &d)
+    {
+        w.world.addCircle(d.cx, d.cy, d.r);
+        w.discs.push_back(d);
+        w.centres.push_back({d.cx, d.cy});
+        w.radii.push_back(d.r);
+        w.isDisc.push_back(true);
+        w.index.push_back(w.discs.size() - 1);
+    }
+
     inline RefWorld randomWorld(std::mt19937_64 &rng, int nRects, int nDiscs, double half)
     {
         RefWorld w;
@@ -49,19 +60,9 @@ namespace kinosteer::test
         w.world.setBounds(w.bounds);
         std::uniform_real_distribution<double> pos(-half, half), ext(0.2, 2.5), ang(-kPi, kPi), rad(0.15, 1.5);
         for (int i = 0; i < nRects; ++i)
-        {
             addRect(w, ref::Rect{pos(rng), pos(rng), 0.5 * ext(rng), 0.5 * ext(rng), i % 2 == 0 ? 0.0 : ang(rng)});
-        }
         for (int i = 0; i < nDiscs; ++i)
-        {
-            ref::Disc d{pos(rng), pos(rng), rad(rng)};
-            w.world.addCircle(d.cx, d.cy, d.r);
-            w.discs.push_back(d);
-            w.centres.push_back({d.cx, d.cy});
-            w.radii.push_back(d.r);
-            w.isDisc.push_back(true);
-            w.index.push_back(w.discs.size() - 1);
-        }
+            addDisc(w, ref::Disc{pos(rng), pos(rng), rad(rng)});
         return w;
     }
 
