@@ -333,9 +333,7 @@ namespace kinosteer
             T ua[2], ra[2], ub[2], rb[2];  // their square roots, as the formulas use them
             const HeadingTerms<T> *h;      // [0] for φ, [1] for −φ (the same for every goal)
 
-            /// @p full = false leaves out |B|² − 4 and its root (the backwards goal's formulas,
-            /// 8.3, 8.9 and 8.10, do not use them).
-            Shared(const Goal<T> &g, const HeadingTerms<T> *heading, bool full) : h(heading)
+            Shared(const Goal<T> &g, const HeadingTerms<T> *heading) : h(heading)
             {
                 for (int k = 0; k < 2; ++k)
                 {
@@ -343,14 +341,36 @@ namespace kinosteer
                     const T ax = g.x - ss, ay = sy - g.m;
                     a2[k] = ax * ax + ay * ay;
                     const T bx = g.x + ss, eta = sy + g.m - 2.0;
-                    b4[k] = full ? bNormSqMinus4(bx, sy + g.m) : T(-16);
+                    b4[k] = bNormSqMinus4(bx, sy + g.m);
                     bb2[k] = bx * bx + eta * eta;
                     ua[k] = std::sqrt(a2[k]);
                     ra[k] = std::sqrt(std::max(T(0), a2[k] - 4.0));
-                    ub[k] = full ? std::sqrt(std::max(T(0), b4[k])) : T(0);
+                    ub[k] = std::sqrt(std::max(T(0), b4[k]));
                     rb[k] = std::sqrt(bb2[k]);
                 }
             }
+
+            /// The backwards goal's. Its position (x', y') = (x c + y s, x s − y c) keeps x² + y²
+            /// and x·s + y·m, and |A|² = x² + y² + s² + m² ∓ 2(x·s + y·m) in the pairs [0]/[1],
+            /// so |A|² is the goal's in the same pair; |B|² = x² + y² + s² + (m − 2)² ±
+            /// 2(x·s + y·m) ∓ 4y, and y' = x·s + y·m − y, so |B|² is the goal's in the other
+            /// pair. Equal to rounding to what the constructor computes for the backwards goal,
+            /// without its square roots. Its formulas (8.3, 8.9, 8.10) do not use |B|² − 4.
+            static Shared backwards(const Shared &goal)
+            {
+                Shared b = goal;
+                for (int k = 0; k < 2; ++k)
+                {
+                    b.bb2[k] = goal.bb2[1 - k];
+                    b.rb[k] = goal.rb[1 - k];
+                    b.b4[k] = T(-16);
+                    b.ub[k] = T(0);
+                }
+                return b;
+            }
+
+        private:
+            Shared() = default;
         };
 
         /// Slack of the sign pre-tests below: an angle whose sine is below −kPreSlack is
@@ -718,29 +738,32 @@ namespace kinosteer
             static constexpr SegmentType tLRSLR[] = {L, R, S, L, R};
             using F = ReedsSheppFamily;
             const HeadingTerms<T> heading[2] = {headingTerms(g.phi), headingTerms(-g.phi)};
-            const Shared<T> sg(g, heading, true);
-            // Cheapest and most often optimal first, so the bounds prune the rest.
-            fourWays<T, Sink, lpSpLp<T, Sink>>(sink, g, sg, tLSL, 3, F::CSC, false);
-            fourWays<T, Sink, lpSpRp<T, Sink>>(sink, g, sg, tLSR, 3, F::CSC, false);
+            const Shared<T> sg(g, heading);
             const T c = 1.0 - g.m;
             const Goal<T> b{g.x * c + g.y * g.s, g.x * g.s - g.y * c, g.phi, g.s, g.m};
-            const Shared<T> sb(b, heading, false);
+            const Shared<T> sb = Shared<T>::backwards(sg);
+            // Cheap and often optimal first, so the bounds prune the rest: 8.1 and 8.10 take
+            // their cost-only lengths without an arctangent when their arcs' signs are clear.
+            fourWays<T, Sink, lpSpLp<T, Sink>>(sink, g, sg, tLSL, 3, F::CSC, false);
+            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, g, sg, tLRSR, 4, F::CCSC, false);
+            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, b, sb, tLRSR, 4, F::CCSC, true);
+            fourWays<T, Sink, lpSpRp<T, Sink>>(sink, g, sg, tLSR, 3, F::CSC, false);
             // The CCC and CCCC formulas reject every image at their first test when the goal
             // is far (|A| > 4, |B| > 2, |B|² > 20 in both pairs of images); the same tests on
-            // the shared quantities skip the four images at once (exactly the same decisions).
+            // the shared quantities skip the four images at once (exactly the same decisions;
+            // the backwards goal's |A|² are the goal's).
             const auto anyBelow = [](const T *v, double lim) { return v[0] <= lim || v[1] <= lim; };
             if (anyBelow(sg.a2, 16.0 + kContactSlack))
+            {
                 fourWays<T, Sink, lpRmL<T, Sink>>(sink, g, sg, tLRL, 3, F::CCC, false);
-            if (anyBelow(sb.a2, 16.0 + kContactSlack))
                 fourWays<T, Sink, lpRmL<T, Sink>>(sink, b, sb, tLRL, 3, F::CCC, true);
+            }
             if (anyBelow(sg.bb2, 4.0 + 1e-9))
                 fourWays<T, Sink, lpRupLumRm<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
             if (anyBelow(sg.b4, 16.0))
                 fourWays<T, Sink, lpRumLumRp<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
             fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, g, sg, tLRSL, 4, F::CCSC, false);
-            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, g, sg, tLRSR, 4, F::CCSC, false);
             fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, b, sb, tLRSL, 4, F::CCSC, true);
-            fourWays<T, Sink, lpRmSmRm<T, Sink>>(sink, b, sb, tLRSR, 4, F::CCSC, true);
             fourWays<T, Sink, lpRmSLmRp<T, Sink>>(sink, g, sg, tLRSLR, 5, F::CCSCC, false);
         }
 

@@ -54,6 +54,16 @@ TEST(FastMath, Atan2StructuredArguments)
     EXPECT_NEAR(fastAtan2(1.0, 1e300), 1e-300, 1e-315);
     EXPECT_NEAR(fastAtan2(3e300, 4e300), std::atan2(3.0, 4.0), kAtanTol);
     EXPECT_NEAR(fastAtan2(-1e38, -2e38), std::atan2(-1.0, -2.0), kAtanTol);
+    // Both arguments below float range: the split point comes from the double ratio (the
+    // float ratio would be 0/0).
+    for (double scale : {1e-30, 1e-38, 1e-46, 1e-300, 5e-324})
+        for (double sy : {1.0, -1.0})
+            for (double sx : {1.0, -1.0})
+            {
+                const double y = sy * 3.0 * scale, x = sx * 4.0 * scale;  // 5e-324: denormals 3·2⁻¹⁰⁷⁴, 4·2⁻¹⁰⁷⁴
+                ASSERT_NEAR(fastAtan2(y, x), std::atan2(y, x), kAtanTol) << y << " " << x;
+                ASSERT_NEAR(fastAtan2(x, y), std::atan2(x, y), kAtanTol) << x << " " << y;
+            }
 }
 
 TEST(FastMath, AsinAcos)

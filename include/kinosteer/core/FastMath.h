@@ -31,9 +31,12 @@ namespace kinosteer
         /// bound on |r|), and r = (y − c·x)/(x + c·y) = (z − c)/(1 + z·c) needs one division.
         inline double atanRatio(double y, double x)
         {
-            // Beyond float range (|x| > 1e37) the ratio is taken in double (rare, slower).
-            const int k = x < 1e37 ? static_cast<int>(static_cast<float>(y) / static_cast<float>(x) * 16.0f + 0.5f)
-                                   : static_cast<int>(y / x * 16.0 + 0.5);
+            // Outside float range the ratio is taken in double (rare, slower): beyond 1e37, and
+            // below 1e-30, where x (and y ≤ x) would round to a float 0 and the float ratio
+            // to 0/0, an index out of the table.
+            const int k = (x < 1e37 && x > 1e-30)
+                              ? static_cast<int>(static_cast<float>(y) / static_cast<float>(x) * 16.0f + 0.5f)
+                              : static_cast<int>(y / x * 16.0 + 0.5);
             const double c = k * (1.0 / 16.0);
             const double r = (y - c * x) / (x + c * y);
             const double r2 = r * r;
