@@ -166,22 +166,34 @@ namespace kinosteer
         /// The least cost only (distance()): no candidate is stored, mirrored or reordered.
         /// Its minimum is the minimum of the candidates' costs; BestSink's can be above it by
         /// at most its tie margin kTie·(1 + best) (a near-tie with a shorter last segment is
-        /// not taken), ~1e-14 relative.
+        /// not taken), ~1e-14 relative. @p Plain: the weights are the defaults (the plain
+        /// length), known at compile time so the cost is Σ|l| with no weight or branch.
+        ///
+        /// Unlike BestSink it keeps no floor (Euclidean distance, total turning): the floor is
+        /// a lower bound of the optimum, hence of every best cost found, so it skips a word only
+        /// once the best found equals the floor, and its test costs more than it saves.
+        template <bool Plain>
         struct CostSink
         {
             static constexpr bool kCostOnly = true;
             CostModel model;
             double best = std::numeric_limits<double>::infinity();
-            double floor = 0.0;  // as BestSink
-            bool worth(double lowerBound) const { return std::max(lowerBound, floor) * model.minWeight < best; }
+            bool worth(double lowerBound) const
+            {
+                if constexpr (Plain)
+                    return lowerBound < best;
+                else
+                    return lowerBound * model.minWeight < best;
+            }
+            bool plain() const { return Plain; }
 
             /// A formula's lengths in its image: time-flip negates them; reflection and
             /// reversal change neither Σ|l|, the forward/reverse split nor the cusp count.
             template <class T>
-            void take(const T *len, std::uint8_t n, bool flip)
+            [[gnu::always_inline]] inline void take(const T *len, std::uint8_t n, bool flip)
             {
                 double c;
-                if (model.plain)
+                if constexpr (Plain)
                 {
                     T l = 0;
                     for (std::uint8_t i = 0; i < n; ++i)
@@ -195,8 +207,7 @@ namespace kinosteer
                         l[i] = static_cast<double>(flip ? -len[i] : len[i]);
                     c = model.cost(l, n);
                 }
-                if (c < best)
-                    best = c;
+                best = std::min(best, c);
             }
         };
 
@@ -378,19 +389,22 @@ namespace kinosteer
         /// formula's own test after the arctangent would reject it too. The pre-tests only
         /// skip arctangents; which candidates are accepted is decided exactly as before.
         constexpr double kPreSlack = 1e-8;
+        /// py < −kPreSlack·(|px| + |py|) is py < −kPreRatio·|px| (for py < 0, |py| = −py; for
+        /// py ≥ 0 both are false): one absolute value fewer.
+        constexpr double kPreRatio = kPreSlack / (1.0 - kPreSlack);
 
         /// False when the angle of (px, py) is surely < −Z: py < −kPreSlack·(|px| + |py|).
         template <class T>
         inline bool angleMaybeNonNegative(T px, T py)
         {
-            return !(py < -kPreSlack * (std::fabs(px) + std::fabs(py)));
+            return !(py < -kPreRatio * std::fabs(px));
         }
 
         /// False when the angle of (px, py) is surely > Z (and below π − Z).
         template <class T>
         inline bool angleMaybeNonPositive(T px, T py)
         {
-            return !(py > kPreSlack * (std::fabs(px) + std::fabs(py)));
+            return !(py > kPreRatio * std::fabs(px));
         }
 
         inline SegmentType mirror(SegmentType t) { return t == L ? R : (t == R ? L : S); }
@@ -655,7 +669,7 @@ namespace kinosteer
                 // with t − v ≡ φ − π/2 is wrapTwoPi(φ − π/2): the length π/2 + |u| + t − v
                 // needs no arctangent. (A weighted cost needs t and v apart: they are driven
                 // in different gears.)
-                if (sink.model.plain && !angleMaybeNonPositive(-eta, xi) && !angleMaybeNonNegative(vx, vy))
+                if (sink.plain() && !angleMaybeNonPositive(-eta, xi) && !angleMaybeNonNegative(vx, vy))
                 {
                     const T q = wrapPiT(g.phi - RealPi<T>::half);
                     out[0] = q < 0 ? q + RealPi<T>::two : q, out[1] = -RealPi<T>::half, out[2] = u, out[3] = 0;
@@ -880,9 +894,15 @@ namespace kinosteer
         const Local l = normalize(from, to, 1.0 / rho_);
         if (l.coincident)
             return 0.0;
-        CostSink sink;
+        if (weights_.isDefault())
+        {
+            CostSink<true> sink;
+            sink.model = model(weights_, rho_);
+            evaluate(l.goal, sink);
+            return sink.best * rho_;
+        }
+        CostSink<false> sink;
         sink.model = model(weights_, rho_);
-        sink.floor = floorBound(l.goal, std::max(0.0, std::fabs(l.goal.phi) - kBoundMargin));
         evaluate(l.goal, sink);
         return sink.best * rho_;
     }
