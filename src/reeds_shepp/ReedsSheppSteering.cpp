@@ -89,15 +89,9 @@ namespace kinosteer
             double best = std::numeric_limits<double>::infinity();
             Candidate cand;
 
-            /// Could a word whose normalized length is at least @p lowerBound still win?
-            /// Lower bounds that hold for every word: the Euclidean distance and the total
-            /// turning |wrapPi(φ)| (Σ|arcs| ≥ |Σ signed arcs|), normalized.
-            double floor = 0.0;
-            double turning = 0.0;
-
-            double turn() const { return turning; }
-            /// Could a word whose normalized length is at least @p lowerBound still win?
-            bool worth(double lowerBound) const { return std::max(lowerBound, floor) * model.minWeight < best; }
+            /// Could a word whose normalized length is at least @p lowerBound still win? (No
+            /// floor such as the Euclidean distance: see CostSink.)
+            bool worth(double lowerBound) const { return lowerBound * model.minWeight < best; }
             /// Cheap pre-check before a candidate is copied: can it win or tie?
             template <class T>
             bool promising(const T *len, std::uint8_t n) const
@@ -169,9 +163,10 @@ namespace kinosteer
         /// not taken), ~1e-14 relative. @p Plain: the weights are the defaults (the plain
         /// length), known at compile time so the cost is Σ|l| with no weight or branch.
         ///
-        /// Unlike BestSink it keeps no floor (Euclidean distance, total turning): the floor is
-        /// a lower bound of the optimum, hence of every best cost found, so it skips a word only
-        /// once the best found equals the floor, and its test costs more than it saves.
+        /// The sinks keep no floor (a lower bound of every word, such as the Euclidean distance
+        /// or the total turning |φ|): a floor is below the optimum, hence below every best cost
+        /// found, so it skips a word only once the best found equals it, and testing it on
+        /// every bound costs more than it saves.
         template <bool Plain>
         struct CostSink
         {
@@ -220,7 +215,6 @@ namespace kinosteer
             std::size_t count = 0;
 
             bool worth(double) const { return true; }
-            double turn() const { return 0.0; }
             template <class T>
             bool promising(const T *, std::uint8_t) const
             {
@@ -848,14 +842,6 @@ namespace kinosteer
             return out;
         }
 
-        /// Lower bound of every word's normalized length: the Euclidean distance and the
-        /// total turning @p turning (minus margins).
-        double floorBound(const Goal<double> &g, double turning)
-        {
-            const double d2 = g.x * g.x + g.y * g.y;
-            const double d = d2 < 1e300 ? std::sqrt(d2) : std::hypot(g.x, g.y);
-            return std::max(turning, d * (1.0 - kBoundMargin));
-        }
     }  // namespace
 
     ReedsSheppSteering::ReedsSheppSteering(double turningRadius, ReedsSheppCost cost)
@@ -883,8 +869,6 @@ namespace kinosteer
         }
         BestSink sink;
         sink.model = model(weights_, rho_);
-        sink.turning = std::max(0.0, std::fabs(l.goal.phi) - kBoundMargin);
-        sink.floor = floorBound(l.goal, sink.turning);
         evaluate(l.goal, sink);
         return toPath(sink.cand, sink.best, rho_);
     }
