@@ -36,6 +36,17 @@ namespace kinosteer
         /// ~1e-15·|B|², so 1e-12 admits it for |B| up to ~30ρ; beyond, touching is exact.
         constexpr double kTangentSlack = 1e-12;
 
+        /// The slack for a goal (x, y, φ): kTangentSlack, scaled down with the problem when it
+        /// is smaller than ρ. Admitting circles 1e-12·ρ² from touching admits a zero-length
+        /// tangent that misses the goal by ~1e-12·ρ; on a problem of 3.4e-8 m at ρ = 25 that is
+        /// 3e-5 of the problem, and that "path" is shorter than any path that reaches the goal
+        /// (by ~√(miss·ρ)). Scaled, the miss is at most ~1e-12 of the problem's own size, while
+        /// the rounding of |B|² (a few ulp of terms of the problem's size there) stays far below.
+        inline double tangentSlack(double x, double y, double phi)
+        {
+            return kTangentSlack * std::min(1.0, std::fabs(x) + std::fabs(y) + std::fabs(phi));
+        }
+
         /// Arcs within a snap angle of a full turn are taken as empty. The Dubins distance
         /// is discontinuous: a goal a rounding error "behind" the end of a short straight
         /// needs a full loop. Inputs carry rounding (an interpolated state is ~1e-16·|x| off
@@ -168,6 +179,7 @@ namespace kinosteer
         inline void evaluateAll(double x, double y, double phi, double sphi, double omc, Sink &sink)
         {
             const double absPhi = std::max(0.0, std::fabs(wrapPi(phi)) - kBoundMargin);
+            const double slack = tangentSlack(x, y, phi);
             CscWord w[4];
             std::size_t n = 0;
             // Left/right circle centre vectors: A (LSL), A' (RSR, mirrored goal (x, −y, −φ)).
@@ -183,14 +195,14 @@ namespace kinosteer
             {
                 const double bx = x + sphi, wl = y + omc, by = wl - 2.0;
                 const double u2 = bx * bx + wl * (wl - 4.0);
-                if (u2 >= -kTangentSlack)
+                if (u2 >= -slack)
                 {
                     const double u = std::sqrt(std::max(0.0, u2));
                     w[n++] = CscWord{DubinsWord::LSR, u + absPhi, u, bx * u - 2.0 * by, by * u + 2.0 * bx, phi, true};
                 }
                 const double rbx = x - sphi, rwl = -y + omc, rby = rwl - 2.0;
                 const double ru2 = rbx * rbx + rwl * (rwl - 4.0);
-                if (ru2 >= -kTangentSlack)
+                if (ru2 >= -slack)
                 {
                     const double u = std::sqrt(std::max(0.0, ru2));
                     w[n++] =
@@ -224,7 +236,7 @@ namespace kinosteer
             for (int k = 0; k < 2; ++k)
             {
                 const double cx = side[k][0], cy = side[k][1], d = side[k][2];
-                if (d > 4.0 + kTangentSlack)
+                if (d > 4.0 + slack)
                     continue;
                 const double h = std::sqrt(std::max(0.0, 4.0 - 0.25 * d * d));
                 const double delta = fastAtan2(h, 0.5 * d);
@@ -271,6 +283,7 @@ namespace kinosteer
         {
             double best = std::numeric_limits<double>::infinity();
             double rank = best;  // best + the snap penalty of its word (see BestSink)
+            const double slack = tangentSlack(x, y, phi);
             const auto consider = [&](double l, double r, DubinsWord w, double t, double u, double v) {
                 if (r < rank)
                 {
@@ -324,7 +337,7 @@ namespace kinosteer
             const double absPhi = std::max(0.0, std::fabs(phi) - kBoundMargin);
             const auto inner = [&](DubinsWord w, double bx, double wl, double ph) {
                 const double u2 = bx * bx + wl * (wl - 4.0);
-                if (!(u2 >= -kTangentSlack))
+                if (!(u2 >= -slack))
                     return;
                 const double u = std::sqrt(std::max(0.0, u2));
                 if (!(u + absPhi < rank))
@@ -343,7 +356,7 @@ namespace kinosteer
             if (kPi < rank)
             {
                 const auto ccc = [&](DubinsWord w, double cx, double cy, double d, double ph) {
-                    if (d > 4.0 + kTangentSlack)
+                    if (d > 4.0 + slack)
                         return;
                     const double h = std::sqrt(std::max(0.0, 4.0 - 0.25 * d * d));
                     const double p = kPi + 2.0 * fastAtan2(h, 0.5 * d);

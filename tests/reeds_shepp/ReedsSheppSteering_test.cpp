@@ -29,19 +29,19 @@ namespace
     // straight line, which misses the goal by up to ~1e-6 — such a path is no
     // connection to the goal, so it is listed, not compared.
     constexpr double kReach = 1e-12;
-    // A Dubins path counts as reaching the goal when, in the start's frame, it ends within
-    // 1e-12 of the problem's own size |x| + |y| + ρ|φ| plus 1e-14 of its length (an exact
-    // path there ends within ~1e-16 of both; in the world frame the poses' own rounding,
-    // ~1e-16·|position|, hides that on near pairs). DubinsSteering admits circles that touch to within 1e-12 ρ²: on
-    // near pairs its R+ S(0) L+ then misses the goal by ~1e-12·ρ — 3e-5 of a 3.4e-8 m
-    // problem — and is shorter than any path that reaches the goal by up to ~√(miss·ρ)
-    // (3.4e-8 m against 1.5e-5 m at ρ = 25). Such a path is listed, not compared: a
-    // Reeds–Shepp solver that matched it would break d(a, s) + d(s, b) = d(a, b).
+    // RS ≤ Dubins on every pair. DubinsSteering once admitted circles 1e-12 ρ² from touching
+    // whatever the problem's size: on a 3.4e-8 m problem at ρ = 25 its R+ S(0) L+ then missed
+    // the goal by 3e-5 of the problem and undercut every path that reaches it, so RS ≤ Dubins
+    // failed (NearPairWhereDubinsMissedTheGoal); its contact slack now scales with the
+    // problem. For information the pairs are counted where the Dubins path ends beyond 1e-12
+    // of the problem's own size |x| + |y| + ρ|φ| plus 1e-14 of its length, in the start's
+    // frame: rounding on small problems (2.9e-16 on a 1.3e-4 problem at ρ = 1, seen), within
+    // Dubins' own 1e-9 guarantee, which its tests check.
     constexpr double kDubinsReach = 1e-12, kDubinsRound = 1e-14;
 
     struct Stats
     {
-        std::size_t cases = 0, omplMisses = 0, omplLonger = 0, dubinsMisses = 0;
+        std::size_t cases = 0, omplMisses = 0, omplLonger = 0, dubinsOffProblemScale = 0;
         double worstEnd = 0.0, worstOmplRatio = 1.0;
         std::map<std::string, std::size_t> omplMissKinds, omplLongerKinds;
     };
@@ -79,19 +79,16 @@ namespace
         }
 
         ASSERT_NEAR(rs.distance(p.to, p.from), path.length(), tol) << "symmetry: " << where();
-        // A Dubins path is a Reeds–Shepp path: RS ≤ Dubins wherever Dubins reaches the goal
-        // (checked in a's frame, see kDubinsReach).
+        // A Dubins path is a Reeds–Shepp path: RS ≤ Dubins (checked in a's frame, see
+        // kDubinsReach).
         {
             const Pose2 origin{0.0, 0.0, 0.0};
             const Pose2 goal = toLocalFrame(p.from, p.to);
             const DubinsPath dp = dub.solve(origin, goal);
             const double size = std::fabs(goal.x) + std::fabs(goal.y) + rho * std::fabs(goal.theta);
-            if (test::poseError(endPose(origin, dp.path), goal, rho) <= kDubinsReach * size + kDubinsRound * dp.length())
-            {
-                ASSERT_LE(rs.distance(origin, goal), dp.length() + tol) << "Reeds-Shepp <= Dubins: " << where();
-            }
-            else
-                ++st.dubinsMisses;
+            if (test::poseError(endPose(origin, dp.path), goal, rho) > kDubinsReach * size + kDubinsRound * dp.length())
+                ++st.dubinsOffProblemScale;
+            ASSERT_LE(rs.distance(origin, goal), dp.length() + tol) << "Reeds-Shepp <= Dubins: " << where();
         }
         // Sub-paths of an optimal path are optimal: d(a, s) + d(s, b) = d(a, b). Checked in
         // a's frame: a world pose 250 m from the origin is only known to ~3e-14 m, and near
@@ -121,8 +118,8 @@ namespace
         std::cout << "; OMPL's path is longer in " << st.omplLonger << ":";
         for (const auto &[k, n] : st.omplLongerKinds)
             std::cout << " " << k << "=" << n;
-        std::cout << " (worst ratio " << st.worstOmplRatio << "); Dubins' path misses the goal in " << st.dubinsMisses
-                  << "\n";
+        std::cout << " (worst ratio " << st.worstOmplRatio << "); Dubins' path ends beyond 1e-12 of the problem in "
+                  << st.dubinsOffProblemScale << "\n";
     }
 }  // namespace
 
@@ -165,17 +162,16 @@ TEST(ReedsSheppSteering, StructuredHardCases)
     }
 }
 
-TEST(ReedsSheppSteering, NearPairWhereDubinsMissesTheGoal)
+TEST(ReedsSheppSteering, NearPairWhereDubinsMissedTheGoal)
 {
-    // Found by the 10⁷-pair long run (StructuredHardCases, ρ = 25), where RS ≤ Dubins was
-    // asserted on every pair: Dubins returns R+ S(0) L+ of 3.42e-8 m, which misses the goal
-    // by 1.1e-12 m (its contact slack admits circles 1e-12 ρ² from touching); Reeds–Shepp
-    // returns L− R+ L+ R− of 1.5e-5 m, which reaches it. Offering that Dubins "path" as a
-    // Reeds–Shepp candidate breaks the split identity on the ρ = 1 structured near pairs,
-    // so the comparison is made only where Dubins reaches the goal (kDubinsReach). The
-    // pair, its reflections (y → −y, x → −x, both) and the swapped order, as given and with
-    // the local offset scaled by ρ/25, at several radii: exact end, symmetry, split
-    // identity, distance() = solve() = candidates()[0], plain and weighted.
+    // Found by the 10⁷-pair long run (StructuredHardCases, ρ = 25): Dubins returned
+    // R+ S(0) L+ of 3.42e-8 m, which missed the goal by 1.1e-12 m (its contact slack then
+    // admitted circles 1e-12 ρ² from touching whatever the problem's size) and undercut
+    // Reeds–Shepp's L− R+ L+ R− of 1.5e-5 m, which reaches it. With the slack scaled to the
+    // problem, Dubins reaches the goal here and RS ≤ Dubins holds (checkPair). The pair, its
+    // reflections (y → −y, x → −x, both) and the swapped order, as given and with the local
+    // offset scaled by ρ/25, at several radii: exact end, symmetry, split identity,
+    // distance() = solve() = candidates()[0], plain and weighted.
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const Pose2 a{4.520415975282674, 6.3537333272872161, 1.2597574706731534};
     const Pose2 b{4.5204159857473742, 6.3537333598358465, 1.2597574706133867};
@@ -231,11 +227,7 @@ TEST(ReedsSheppSteering, NearPairWhereDubinsMissesTheGoal)
             ASSERT_GE(w.length(), d - tol) << "weighted " << where;
         }
         report("near-dubins rho=" + std::to_string(rho), st);
-        // The long run's pair: Dubins' path misses, so it is listed, not compared.
-        if (rho == 25.0)
-        {
-            EXPECT_GE(st.dubinsMisses, 1u);
-        }
+        EXPECT_EQ(st.dubinsOffProblemScale, 0u) << "the long run's pair: Dubins reaches the goal now";
     }
 }
 
