@@ -85,6 +85,7 @@ namespace kinosteer
         struct BestSink
         {
             static constexpr bool kCostOnly = false;
+            static constexpr bool kExhaustive = false;
             CostModel model;
             double best = std::numeric_limits<double>::infinity();
             Candidate cand;
@@ -171,6 +172,7 @@ namespace kinosteer
         struct CostSink
         {
             static constexpr bool kCostOnly = true;
+            static constexpr bool kExhaustive = false;
             CostModel model;
             double best = std::numeric_limits<double>::infinity();
             bool worth(double lowerBound) const
@@ -209,6 +211,10 @@ namespace kinosteer
         struct AllSink
         {
             static constexpr bool kCostOnly = false;
+            /// candidates() is the brute force the tests compare the pruned sinks with: the
+            /// sign pre-tests that only skip arctangents for rejected words (kExhaustive =
+            /// false) do not apply to it.
+            static constexpr bool kExhaustive = true;
             CostModel model;
             std::array<Candidate, kReedsSheppMaxCandidates> items;
             std::array<double, kReedsSheppMaxCandidates> costs{};
@@ -326,6 +332,8 @@ namespace kinosteer
             T ra;   ///< √max(0, |A|² − 4)
             T ub;   ///< √max(0, |B|² − 4)
             T rb;   ///< √(|B|²)
+            T fu;   ///< the pair's u of the CCC / CCCC formula being evaluated (Shared::fu)
+            T fc;   ///< CCC: cos(u/2) of the pair
             const HeadingTerms<T> *h;
         };
 
@@ -336,6 +344,12 @@ namespace kinosteer
         {
             T a2[2], b4[2], bb2[2];
             T ua[2], ra[2], ub[2], rb[2];  // their square roots, as the formulas use them
+            /// The middle arc u of the CCC (8.3) or CCCC (8.7, 8.8) formula about to be evaluated,
+            /// per pair (it depends on |A| or |B| only), and for CCC cos(u/2): evaluateAll sets
+            /// them before the formula's images, so the arctangent is taken once per pair, not
+            /// once per image (and for CCC once for the goal and the backwards goal, whose |A|
+            /// are equal).
+            T fu[2] = {T(0), T(0)}, fc[2] = {T(0), T(0)};
             const HeadingTerms<T> *h;      // [0] for φ, [1] for −φ (the same for every goal)
 
             Shared(const Goal<T> &g, const HeadingTerms<T> *heading) : h(heading)
@@ -525,10 +539,17 @@ namespace kinosteer
             if (!sink.worth(w0 + std::max(T(0), std::fabs(wrapPiT(g.phi - w0)) - kBoundMargin)))
                 return false;
             const T ax = g.x - g.s, ay = g.y - g.m;
-            const T u = -2.0 * asinT(0.25 * a);
+            const T u = im.fu;  // −2 asin(a/4)
             // Heading: v = φ − t + u, so t + v ≡ φ + u and |t| + |v| ≥ |wrapPi(φ + u)|.
             if (!sink.worth(-u + std::max(T(0), std::fabs(wrapPiT(g.phi + u)) - kBoundMargin)))
                 return false;
+            if constexpr (!Sink::kExhaustive)
+            {
+                // t = ∠(−A·e^{iu/2}) ≥ 0, e^{iu/2} = (cos(u/2), −a/4): tested on signs first.
+                const T sh = -std::min(T(1), T(0.25) * a), ch = im.fc;
+                if (!angleMaybeNonNegative(ay * sh - ax * ch, -(ax * sh + ay * ch)))
+                    return false;
+            }
             const T t = wrapPiT(atan2T(ay, ax) + 0.5 * u + RealPi<T>::pi);
             if (t < -Z || u > Z)
                 return false;
@@ -565,12 +586,23 @@ namespace kinosteer
             if (rho > 1.0)
                 return false;
             const T cu = rho, su = std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
-            const T u = atan2T(su, cu);  // acos ρ ∈ [0, π/3]
+            const T u = im.fu;  // acos ρ ∈ [0, π/3]
             // Heading (tauOmega): v ≡ t − 2u − φ, so |t| + |v| ≥ |wrapPi(φ + 2u)|.
             if (!sink.worth(2.0 * u + std::max(T(0), std::fabs(wrapPiT(g.phi + 2.0 * u)) - kBoundMargin)))
                 return false;
             // v = −u, δ = u − v = 2u < π.
             const T sd = 2.0 * su * cu, cd = 2.0 * cu * cu - 1.0;
+            if constexpr (!Sink::kExhaustive)
+            {
+                // τ = ∠(±P) ≥ 0 and ω = ∠(±P·e^{−i(2u + φ)}) ≤ 0 (tauOmega), tested on signs first.
+                const T a = su - sd, b = cu - cd - 1.0;
+                const T sign = 2.0 * (cd - 2.0 * cu) + 3.0 < 0.0 ? T(-1) : T(1);
+                const T px = sign * (xi * a + eta * b), py = sign * (eta * a - xi * b);
+                const T c = 1.0 - g.m;
+                const T c2 = cd * c - sd * g.s, s2 = sd * c + cd * g.s;  // cos, sin of 2u + φ
+                if (!angleMaybeNonNegative(px, py) || !angleMaybeNonPositive(px * c2 + py * s2, py * c2 - px * s2))
+                    return false;
+            }
             T t, v;
             tauOmega(u, -u, su, cu, sd, cd, cu, xi, eta, g.phi, t, v);
             if (t < -Z || v > Z)
@@ -589,10 +621,21 @@ namespace kinosteer
                 return false;
             const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
             const T cu = rho, su = -std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
-            const T u = atan2T(su, cu);  // −acos ρ ∈ [−π/2, 0]
+            const T u = im.fu;  // −acos ρ ∈ [−π/2, 0]
             // Heading (tauOmega): v ≡ t − φ, so |t| + |v| ≥ |wrapPi φ|.
             if (u < -RealPi<T>::half || !sink.worth(-2.0 * u + std::max(T(0), im.h->absPhi - kBoundMargin)))
                 return false;
+            if constexpr (!Sink::kExhaustive)
+            {
+                // τ = ∠(±P) ≥ 0 and ω = ∠(±P·e^{−iφ}) ≥ 0 (tauOmega with sin δ = 0, cos δ = 1),
+                // tested on signs first.
+                const T a = su, b = cu - 2.0;
+                const T sign = 5.0 - 4.0 * cu < 0.0 ? T(-1) : T(1);
+                const T px = sign * (xi * a + eta * b), py = sign * (eta * a - xi * b);
+                const T c = 1.0 - g.m;
+                if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(px * c + py * g.s, py * c - px * g.s))
+                    return false;
+            }
             T t, v;
             tauOmega(u, u, su, cu, T(0), T(1), cu, xi, eta, g.phi, t, v);
             if (t < -Z || v < -Z)
@@ -721,16 +764,16 @@ namespace kinosteer
         {
             T out[5];
             // as is
-            if (F(Image<T>{{g.x, g.y, g.phi, g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], &sh.h[0]}, sink, out))
+            if (F(Image<T>{{g.x, g.y, g.phi, g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.fu[0], sh.fc[0], &sh.h[0]}, sink, out))
                 emit(sink, types, out, n, family, false, false, backwards);
             // time-flip
-            if (F(Image<T>{{-g.x, g.y, -g.phi, -g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], &sh.h[1]}, sink, out))
+            if (F(Image<T>{{-g.x, g.y, -g.phi, -g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.fu[0], sh.fc[0], &sh.h[1]}, sink, out))
                 emit(sink, types, out, n, family, true, false, backwards);
             // reflect
-            if (F(Image<T>{{g.x, -g.y, -g.phi, -g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], &sh.h[1]}, sink, out))
+            if (F(Image<T>{{g.x, -g.y, -g.phi, -g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.fu[1], sh.fc[1], &sh.h[1]}, sink, out))
                 emit(sink, types, out, n, family, false, true, backwards);
             // both
-            if (F(Image<T>{{-g.x, -g.y, g.phi, g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], &sh.h[0]}, sink, out))
+            if (F(Image<T>{{-g.x, -g.y, g.phi, g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.fu[1], sh.fc[1], &sh.h[0]}, sink, out))
                 emit(sink, types, out, n, family, true, true, backwards);
         }
 
@@ -746,10 +789,10 @@ namespace kinosteer
             static constexpr SegmentType tLRSLR[] = {L, R, S, L, R};
             using F = ReedsSheppFamily;
             const HeadingTerms<T> heading[2] = {headingTerms(g.phi), headingTerms(-g.phi)};
-            const Shared<T> sg(g, heading);
+            Shared<T> sg(g, heading);
             const T c = 1.0 - g.m;
             const Goal<T> b{g.x * c + g.y * g.s, g.x * g.s - g.y * c, g.phi, g.s, g.m};
-            const Shared<T> sb = Shared<T>::backwards(sg);
+            Shared<T> sb = Shared<T>::backwards(sg);
             // Cheap and often optimal first, so the bounds prune the rest: 8.1 and 8.10 take
             // their cost-only lengths without an arctangent when their arcs' signs are clear.
             fourWays<T, Sink, lpSpLp<T, Sink>>(sink, g, sg, tLSL, 3, F::CSC, false);
@@ -763,13 +806,36 @@ namespace kinosteer
             const auto anyBelow = [](const T *v, double lim) { return v[0] <= lim || v[1] <= lim; };
             if (anyBelow(sg.a2, 16.0 + kContactSlack))
             {
+                for (int k = 0; k < 2; ++k)
+                    if (sg.a2[k] <= 16.0 + kContactSlack)
+                    {
+                        const T q = std::min(T(1), T(0.25) * sg.ua[k]);
+                        sb.fu[k] = sg.fu[k] = -2.0 * asinT(0.25 * sg.ua[k]);
+                        sb.fc[k] = sg.fc[k] = std::sqrt((1.0 - q) * (1.0 + q));
+                    }
                 fourWays<T, Sink, lpRmL<T, Sink>>(sink, g, sg, tLRL, 3, F::CCC, false);
                 fourWays<T, Sink, lpRmL<T, Sink>>(sink, b, sb, tLRL, 3, F::CCC, true);
             }
             if (anyBelow(sg.bb2, 4.0 + 1e-9))
+            {
+                for (int k = 0; k < 2; ++k)  // acos ρ, ρ = (2 + |B|)/4 (8.7)
+                {
+                    const T rho = 0.25 * (2.0 + sg.rb[k]);
+                    if (sg.bb2[k] <= 4.0 + 1e-9 && rho <= 1.0)
+                        sg.fu[k] = atan2T(std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho))), rho);
+                }
                 fourWays<T, Sink, lpRupLumRm<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
+            }
             if (anyBelow(sg.b4, 16.0))
+            {
+                for (int k = 0; k < 2; ++k)  // −acos ρ, ρ = (20 − |B|²)/16 (8.8)
+                {
+                    const T rho = 1.0 - sg.b4[k] / 16.0;
+                    if (rho >= 0.0 && rho <= 1.0)
+                        sg.fu[k] = atan2T(-std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho))), rho);
+                }
                 fourWays<T, Sink, lpRumLumRp<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
+            }
             fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, g, sg, tLRSL, 4, F::CCSC, false);
             fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, b, sb, tLRSL, 4, F::CCSC, true);
             fourWays<T, Sink, lpRmSLmRp<T, Sink>>(sink, g, sg, tLRSLR, 5, F::CCSCC, false);
