@@ -665,10 +665,13 @@ namespace kinosteer
             const T vx = g.s * px - c * py;
             if (!angleMaybeNonNegative(px, py) || !angleMaybeNonPositive(vx, -g.s * py - c * px))
                 return false;
-            // Accepted t ∈ [−Z, π], v ∈ [−π, Z]: a negative x-component puts |angle| beyond
-            // π/2, so |t| + |v| ≥ π/2 per negative x-component (before the arctangent).
-            if ((px < 0 || vx < 0) &&
-                !sink.worth(RealPi<T>::half - u + (px < 0 ? RealPi<T>::half : T(0)) + (vx < 0 ? RealPi<T>::half : T(0)) -
+            // Accepted t ∈ [−Z, π], v ∈ [−π, Z], and |P| = |A|·√(4 + r²) = |A|² (as |V|):
+            // |t| ≥ |sin t| = |py|/|P| when px ≥ 0, and |t| ≥ π/2 + |cos t| when px < 0 (the
+            // same for v), a bound on |t| + |v| before the arctangent beside the heading's.
+            const T vy = -g.s * py - c * px;
+            const T inv = 1.0 / rho2;
+            const auto angleFloor = [inv](T x, T y) { return x < 0 ? RealPi<T>::half - x * inv : std::fabs(y) * inv; };
+            if (!sink.worth(RealPi<T>::half - u + std::max(im.h->quarter, angleFloor(px, py) + angleFloor(vx, vy)) -
                             kBoundMargin))
                 return false;
             const T t = atan2T(py, px);
