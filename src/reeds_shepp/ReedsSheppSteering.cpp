@@ -415,6 +415,15 @@ namespace kinosteer
             return !(py > kPreRatio * std::fabs(px));
         }
 
+        /// A lower bound of |∠(x, y)| for an angle known to lie in [−Z, π] or [−π, Z], from the
+        /// vector's norm |(x, y)| = 1/@p invNorm: |sin| ≤ |angle| when x ≥ 0, and
+        /// |angle| − π/2 ≥ |cos| when x < 0 (no arctangent).
+        template <class T>
+        inline T angleFloor(T x, T y, T invNorm)
+        {
+            return x < 0 ? RealPi<T>::half - x * invNorm : std::fabs(y) * invNorm;
+        }
+
         inline SegmentType mirror(SegmentType t) { return t == L ? R : (t == R ? L : S); }
 
         /// Emits a formula's result in the image it was computed for: time-flip negates the
@@ -505,13 +514,13 @@ namespace kinosteer
             const T px = bx * u - 2 * by, py = by * u + 2 * bx;
             // t = ∠P ≥ 0 and v = ∠(P·e^{−iφ}) ≥ 0.
             const T c = 1.0 - g.m;
-            const T qx = px * c + py * g.s;
-            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(qx, py * c - px * g.s))
+            const T qx = px * c + py * g.s, qy = py * c - px * g.s;
+            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(qx, qy))
                 return false;
-            // Accepted t, v lie in [−Z, π]; a vector with negative x has its angle beyond π/2,
-            // so t + v ≥ π/2 per negative x-component (before the arctangent).
-            if ((px < 0 || qx < 0) &&
-                !sink.worth(u + (px < 0 ? RealPi<T>::half : T(0)) + (qx < 0 ? RealPi<T>::half : T(0)) - kBoundMargin))
+            // Accepted t, v lie in [−Z, π], and |P| = |B|·√(u² + 4) = |B|² (as |Q|): the
+            // angles' floors (angleFloor) bound t + v before the arctangent, beside the heading.
+            const T inv = 1.0 / im.bb2;
+            if (!sink.worth(u + std::max(im.h->absPhi, angleFloor(px, py, inv) + angleFloor(qx, qy, inv)) - kBoundMargin))
                 return false;
             const T t = atan2T(py, px);
             if (t < -Z)
@@ -670,9 +679,8 @@ namespace kinosteer
             // same for v), a bound on |t| + |v| before the arctangent beside the heading's.
             const T vy = -g.s * py - c * px;
             const T inv = 1.0 / rho2;
-            const auto angleFloor = [inv](T x, T y) { return x < 0 ? RealPi<T>::half - x * inv : std::fabs(y) * inv; };
-            if (!sink.worth(RealPi<T>::half - u + std::max(im.h->quarter, angleFloor(px, py) + angleFloor(vx, vy)) -
-                            kBoundMargin))
+            if (!sink.worth(RealPi<T>::half - u +
+                            std::max(im.h->quarter, angleFloor(px, py, inv) + angleFloor(vx, vy, inv)) - kBoundMargin))
                 return false;
             const T t = atan2T(py, px);
             if (t < -Z)
@@ -742,12 +750,12 @@ namespace kinosteer
             const T px = -2.0 * xi + (u - 4.0) * eta, py = (4.0 - u) * xi - 2.0 * eta;
             // t = ∠P ≥ 0 and v = ∠(P·e^{−iφ}) ≥ 0.
             const T c = 1.0 - g.m;
-            const T qx = px * c + py * g.s;
-            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(qx, py * c - px * g.s))
+            const T qx = px * c + py * g.s, qy = py * c - px * g.s;
+            if (!angleMaybeNonNegative(px, py) || !angleMaybeNonNegative(qx, qy))
                 return false;
-            // As in 8.2: accepted t, v ∈ [−Z, π], and each negative x-component adds π/2.
-            if ((px < 0 || qx < 0) &&
-                !sink.worth(RealPi<T>::pi - u + (px < 0 ? RealPi<T>::half : T(0)) + (qx < 0 ? RealPi<T>::half : T(0)) -
+            // As in 8.2: accepted t, v ∈ [−Z, π], and |P| = |B|·√(4 + (4 − u)²) = |B|².
+            const T inv = 1.0 / im.bb2;
+            if (!sink.worth(RealPi<T>::pi - u + std::max(im.h->absPhi, angleFloor(px, py, inv) + angleFloor(qx, qy, inv)) -
                             kBoundMargin))
                 return false;
             const T t = wrapPiT(atan2T(py, px));
