@@ -321,6 +321,18 @@ namespace kinosteer
         /// norms of their circle-centre vectors A = (x − s, y − m), B = (x + s, y + m − 2) come
         /// in two pairs, bitwise equal within a pair; they and the heading terms (which depend
         /// on ±φ only) are computed once per goal, not once per formula and image.
+        /// The middle arc u of the CCC (8.3) or CCCC (8.7, 8.8) formula being evaluated, per pair
+        /// of images (it depends on |A| or |B| only), and for CCC cos(u/2): taken by the first
+        /// image of a pair that gets past the bounds before it, so the arctangent is computed once
+        /// per pair, and not at all when every image is rejected first (for CCC once for the goal
+        /// and the backwards goal, whose |A| are equal).
+        template <class T>
+        struct PairArcs
+        {
+            T u[2] = {T(0), T(0)}, c[2] = {T(0), T(0)};
+            bool set[2] = {false, false};
+        };
+
         template <class T>
         struct Image
         {
@@ -332,8 +344,8 @@ namespace kinosteer
             T ra;   ///< √max(0, |A|² − 4)
             T ub;   ///< √max(0, |B|² − 4)
             T rb;   ///< √(|B|²)
-            T fu;   ///< the pair's u of the CCC / CCCC formula being evaluated (Shared::fu)
-            T fc;   ///< CCC: cos(u/2) of the pair
+            PairArcs<T> *arcs;  ///< the middle arcs of the CCC / CCCC formula being evaluated
+            int pair;           ///< this image's index in them: 0 as is and time-flip, 1 reflect and both
             const HeadingTerms<T> *h;
         };
 
@@ -344,12 +356,8 @@ namespace kinosteer
         {
             T a2[2], b4[2], bb2[2];
             T ua[2], ra[2], ub[2], rb[2];  // their square roots, as the formulas use them
-            /// The middle arc u of the CCC (8.3) or CCCC (8.7, 8.8) formula about to be evaluated,
-            /// per pair (it depends on |A| or |B| only), and for CCC cos(u/2): evaluateAll sets
-            /// them before the formula's images, so the arctangent is taken once per pair, not
-            /// once per image (and for CCC once for the goal and the backwards goal, whose |A|
-            /// are equal).
-            T fu[2] = {T(0), T(0)}, fc[2] = {T(0), T(0)};
+            /// Set by evaluateAll before the CCC and CCCC formulas (see PairArcs).
+            PairArcs<T> *arcs = nullptr;
             const HeadingTerms<T> *h;      // [0] for φ, [1] for −φ (the same for every goal)
 
             Shared(const Goal<T> &g, const HeadingTerms<T> *heading) : h(heading)
@@ -548,14 +556,22 @@ namespace kinosteer
             if (!sink.worth(w0 + std::max(T(0), std::fabs(wrapPiT(g.phi - w0)) - kBoundMargin)))
                 return false;
             const T ax = g.x - g.s, ay = g.y - g.m;
-            const T u = im.fu;  // −2 asin(a/4)
+            PairArcs<T> &arcs = *im.arcs;
+            if (!arcs.set[im.pair])
+            {
+                const T q = std::min(T(1), T(0.25) * a);
+                arcs.u[im.pair] = -2.0 * asinT(0.25 * a);
+                arcs.c[im.pair] = std::sqrt((1.0 - q) * (1.0 + q));
+                arcs.set[im.pair] = true;
+            }
+            const T u = arcs.u[im.pair];  // −2 asin(a/4)
             // Heading: v = φ − t + u, so t + v ≡ φ + u and |t| + |v| ≥ |wrapPi(φ + u)|.
             if (!sink.worth(-u + std::max(T(0), std::fabs(wrapPiT(g.phi + u)) - kBoundMargin)))
                 return false;
             if constexpr (!Sink::kExhaustive)
             {
                 // t = ∠(−A·e^{iu/2}) ≥ 0, e^{iu/2} = (cos(u/2), −a/4): tested on signs first.
-                const T sh = -std::min(T(1), T(0.25) * a), ch = im.fc;
+                const T sh = -std::min(T(1), T(0.25) * a), ch = arcs.c[im.pair];
                 if (!angleMaybeNonNegative(ay * sh - ax * ch, -(ax * sh + ay * ch)))
                     return false;
             }
@@ -595,7 +611,13 @@ namespace kinosteer
             if (rho > 1.0)
                 return false;
             const T cu = rho, su = std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
-            const T u = im.fu;  // acos ρ ∈ [0, π/3]
+            PairArcs<T> &arcs = *im.arcs;
+            if (!arcs.set[im.pair])
+            {
+                arcs.u[im.pair] = atan2T(su, cu);
+                arcs.set[im.pair] = true;
+            }
+            const T u = arcs.u[im.pair];  // acos ρ ∈ [0, π/3]
             // Heading (tauOmega): v ≡ t − 2u − φ, so |t| + |v| ≥ |wrapPi(φ + 2u)|.
             if (!sink.worth(2.0 * u + std::max(T(0), std::fabs(wrapPiT(g.phi + 2.0 * u)) - kBoundMargin)))
                 return false;
@@ -630,7 +652,13 @@ namespace kinosteer
                 return false;
             const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
             const T cu = rho, su = -std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
-            const T u = im.fu;  // −acos ρ ∈ [−π/2, 0]
+            PairArcs<T> &arcs = *im.arcs;
+            if (!arcs.set[im.pair])
+            {
+                arcs.u[im.pair] = atan2T(su, cu);
+                arcs.set[im.pair] = true;
+            }
+            const T u = arcs.u[im.pair];  // −acos ρ ∈ [−π/2, 0]
             // Heading (tauOmega): v ≡ t − φ, so |t| + |v| ≥ |wrapPi φ|.
             if (u < -RealPi<T>::half || !sink.worth(-2.0 * u + std::max(T(0), im.h->absPhi - kBoundMargin)))
                 return false;
@@ -775,16 +803,16 @@ namespace kinosteer
         {
             T out[5];
             // as is
-            if (F(Image<T>{{g.x, g.y, g.phi, g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.fu[0], sh.fc[0], &sh.h[0]}, sink, out))
+            if (F(Image<T>{{g.x, g.y, g.phi, g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.arcs, 0, &sh.h[0]}, sink, out))
                 emit(sink, types, out, n, family, false, false, backwards);
             // time-flip
-            if (F(Image<T>{{-g.x, g.y, -g.phi, -g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.fu[0], sh.fc[0], &sh.h[1]}, sink, out))
+            if (F(Image<T>{{-g.x, g.y, -g.phi, -g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.arcs, 0, &sh.h[1]}, sink, out))
                 emit(sink, types, out, n, family, true, false, backwards);
             // reflect
-            if (F(Image<T>{{g.x, -g.y, -g.phi, -g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.fu[1], sh.fc[1], &sh.h[1]}, sink, out))
+            if (F(Image<T>{{g.x, -g.y, -g.phi, -g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.arcs, 1, &sh.h[1]}, sink, out))
                 emit(sink, types, out, n, family, false, true, backwards);
             // both
-            if (F(Image<T>{{-g.x, -g.y, g.phi, g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.fu[1], sh.fc[1], &sh.h[0]}, sink, out))
+            if (F(Image<T>{{-g.x, -g.y, g.phi, g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.arcs, 1, &sh.h[0]}, sink, out))
                 emit(sink, types, out, n, family, true, true, backwards);
         }
 
@@ -817,34 +845,21 @@ namespace kinosteer
             const auto anyBelow = [](const T *v, double lim) { return v[0] <= lim || v[1] <= lim; };
             if (anyBelow(sg.a2, 16.0 + kContactSlack))
             {
-                for (int k = 0; k < 2; ++k)
-                    if (sg.a2[k] <= 16.0 + kContactSlack)
-                    {
-                        const T q = std::min(T(1), T(0.25) * sg.ua[k]);
-                        sb.fu[k] = sg.fu[k] = -2.0 * asinT(0.25 * sg.ua[k]);
-                        sb.fc[k] = sg.fc[k] = std::sqrt((1.0 - q) * (1.0 + q));
-                    }
+                PairArcs<T> ccc;  // the same for the goal and the backwards goal
+                sg.arcs = sb.arcs = &ccc;
                 fourWays<T, Sink, lpRmL<T, Sink>>(sink, g, sg, tLRL, 3, F::CCC, false);
                 fourWays<T, Sink, lpRmL<T, Sink>>(sink, b, sb, tLRL, 3, F::CCC, true);
             }
             if (anyBelow(sg.bb2, 4.0 + 1e-9))
             {
-                for (int k = 0; k < 2; ++k)  // acos ρ, ρ = (2 + |B|)/4 (8.7)
-                {
-                    const T rho = 0.25 * (2.0 + sg.rb[k]);
-                    if (sg.bb2[k] <= 4.0 + 1e-9 && rho <= 1.0)
-                        sg.fu[k] = atan2T(std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho))), rho);
-                }
+                PairArcs<T> cccc;
+                sg.arcs = &cccc;
                 fourWays<T, Sink, lpRupLumRm<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
             }
             if (anyBelow(sg.b4, 16.0))
             {
-                for (int k = 0; k < 2; ++k)  // −acos ρ, ρ = (20 − |B|²)/16 (8.8)
-                {
-                    const T rho = 1.0 - sg.b4[k] / 16.0;
-                    if (rho >= 0.0 && rho <= 1.0)
-                        sg.fu[k] = atan2T(-std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho))), rho);
-                }
+                PairArcs<T> cccc;
+                sg.arcs = &cccc;
                 fourWays<T, Sink, lpRumLumRp<T, Sink>>(sink, g, sg, tLRLR, 4, F::CCCC, false);
             }
             fourWays<T, Sink, lpRmSmLm<T, Sink>>(sink, g, sg, tLRSL, 4, F::CCSC, false);
