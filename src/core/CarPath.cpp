@@ -47,19 +47,10 @@ namespace kinosteer
     int CarPath::cusps() const
     {
         const double empty = kEmptySegment * radius;
-        int n = 0;
-        int gear = 0;
+        CuspCounter counter;
         for (std::size_t i = 0; i < count; ++i)
-        {
-            const double l = segments[i].length;
-            if (std::fabs(l) <= empty)
-                continue;
-            const int g = l > 0.0 ? 1 : -1;
-            if (gear != 0 && g != gear)
-                ++n;
-            gear = g;
-        }
-        return n;
+            counter.add(segments[i].length, empty);
+        return counter.cusps;
     }
 
     double CarPath::curvature(std::size_t i) const

@@ -62,16 +62,10 @@ namespace kinosteer
                 }
                 if (plain)
                     return fwd + rev;
-                int cusps = 0, gear = 0;
+                CuspCounter counter;  // normalized lengths: as CarPath::cusps() at ρ = 1
                 for (std::uint8_t i = 0; i < n; ++i)
-                {
-                    if (std::fabs(len[i]) <= kEmptySegment)
-                        continue;
-                    const int g = len[i] > 0.0 ? 1 : -1;
-                    cusps += (gear != 0 && g != gear);
-                    gear = g;
-                }
-                return fwd + reverseWeight * rev + cuspCost * cusps;
+                    counter.add(len[i], kEmptySegment);
+                return fwd + reverseWeight * rev + cuspCost * counter.cusps;
             }
         };
 

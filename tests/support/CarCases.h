@@ -53,12 +53,12 @@ namespace kinosteer::test
         return out;
     }
 
-    /// Moves @p local (expressed in @p start's frame) into the world frame.
+    /// Moves @p local (expressed in @p start's frame) into the world frame, heading wrapped.
     inline Pose2 fromLocal(const Pose2 &start, const Pose2 &local)
     {
-        const double c = std::cos(start.theta), s = std::sin(start.theta);
-        return Pose2{start.x + c * local.x - s * local.y, start.y + s * local.x + c * local.y,
-                     wrapPi(start.theta + local.theta)};
+        Pose2 p = fromLocalFrame(start, local);
+        p.theta = wrapPi(p.theta);
+        return p;
     }
 
     /// The hard cases: near pairs, collinear poses, goals on the start's turning circles,

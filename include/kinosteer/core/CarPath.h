@@ -4,6 +4,7 @@
 /// type of the Dubins and Reeds–Shepp solvers, and its closed-form evaluation.
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -34,6 +35,24 @@ namespace kinosteer
     /// when cusps are counted and words are printed; they are kept in the path so that its
     /// end stays exact.
     inline constexpr double kEmptySegment = 1e-10;
+
+    /// Counts gear switches along a sequence of signed segment lengths: a segment with
+    /// |length| ≤ @p empty has no gear and is skipped (CarPath::cusps(), and the Reeds–Shepp
+    /// cusp cost on normalized lengths).
+    struct CuspCounter
+    {
+        int cusps{0};
+        int gear{0};  ///< +1 forward, −1 reverse, 0 before the first non-empty segment
+
+        void add(double length, double empty)
+        {
+            if (!(std::fabs(length) > empty))
+                return;
+            const int g = length > 0.0 ? 1 : -1;
+            cusps += (gear != 0 && g != gear) ? 1 : 0;
+            gear = g;
+        }
+    };
 
     /// A path of at most five segments, all arcs with the same turning radius.
     /// Fixed capacity: building, copying and sampling a path never allocates.

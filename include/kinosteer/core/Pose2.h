@@ -68,6 +68,16 @@ namespace kinosteer
         return Pose2{c * dx + s * dy, -s * dx + c * dy, goal.theta - start.theta};
     }
 
+    /// The pose @p local (expressed in the frame of @p frame) in world coordinates: the
+    /// inverse of toLocalFrame(). The heading is not wrapped.
+    inline Pose2 fromLocalFrame(const Pose2 &frame, const Pose2 &local)
+    {
+        const double c = std::cos(frame.theta);
+        const double s = std::sin(frame.theta);
+        return Pose2{frame.x + c * local.x - s * local.y, frame.y + s * local.x + c * local.y,
+                     frame.theta + local.theta};
+    }
+
     /// A goal in the frame of a start pose, as the car solvers use it: position (metres),
     /// relative heading φ ∈ [−π, π) and its sin φ and 1 − cos φ (without cancellation).
     struct LocalGoal

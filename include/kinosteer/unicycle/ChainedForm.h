@@ -65,14 +65,4 @@ namespace kinosteer
     {
         return UnicycleInput{u.u2 + z.z3 * u.u1, u.u1};
     }
-
-    /// The pose @p local (expressed in the frame of @p frame) in world coordinates: the
-    /// inverse of toLocalFrame(). The heading is not wrapped.
-    inline Pose2 fromLocalFrame(const Pose2 &frame, const Pose2 &local)
-    {
-        const double c = std::cos(frame.theta);
-        const double s = std::sin(frame.theta);
-        return Pose2{frame.x + c * local.x - s * local.y, frame.y + s * local.x + c * local.y,
-                     frame.theta + local.theta};
-    }
 }  // namespace kinosteer
