@@ -24,12 +24,7 @@ namespace
     template <int D>
     DoubleIntegratorLimits<D> limits()
     {
-        DoubleIntegratorLimits<D> l;
-        l.pLow.setConstant(-10.0);
-        l.pHigh.setConstant(10.0);
-        l.vMax = 2.0;
-        l.aMax = 1.0;
-        return l;
+        return DoubleIntegratorLimits<D>::box(-10.0, 10.0, 2.0, 1.0);
     }
 
     template <int D>

@@ -31,11 +31,9 @@ namespace kinosteer::cli
         template <int D>
         int solve(const Args &args, const std::vector<double> &fromV, const std::vector<double> &toV, std::ostream &out)
         {
-            DoubleIntegratorLimits<D> limits;
-            limits.pLow.setConstant(-1e9);
-            limits.pHigh.setConstant(1e9);
-            limits.aMax = args.number("a-max", 1.0);
-            limits.vMax = args.number("v-max", 1e9);
+            const double aMax = args.number("a-max", 1.0);  // read in this order: the first bad one is reported
+            const double vMax = args.number("v-max", 1e9);
+            const auto limits = DoubleIntegratorLimits<D>::box(-1e9, 1e9, vMax, aMax);
             const double r = args.number("r", 1.0);
             const std::string mode = args.get("mode", "lqr");
             const auto from = toVector<D>(fromV), to = toVector<D>(toV);

@@ -20,12 +20,7 @@ namespace
     template <int D>
     DoubleIntegratorLimits<D> wideLimits()
     {
-        DoubleIntegratorLimits<D> l;
-        l.pLow.setConstant(-100.0);
-        l.pHigh.setConstant(100.0);
-        l.vMax = 100.0;
-        l.aMax = 1e3;
-        return l;
+        return DoubleIntegratorLimits<D>::box(-100.0, 100.0, 100.0, 1e3);
     }
 
     template <int D>

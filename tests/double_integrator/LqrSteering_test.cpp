@@ -22,12 +22,7 @@ namespace
     template <int D>
     DoubleIntegratorLimits<D> limits(double aMax = 1.0)
     {
-        DoubleIntegratorLimits<D> l;
-        l.pLow.setConstant(-10.0);
-        l.pHigh.setConstant(10.0);
-        l.vMax = 3.0;
-        l.aMax = aMax;
-        return l;
+        return DoubleIntegratorLimits<D>::box(-10.0, 10.0, 3.0, aMax);
     }
 }  // namespace
 

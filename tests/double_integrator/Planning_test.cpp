@@ -64,12 +64,7 @@ namespace
 
     DoubleIntegratorLimits<2> roomLimits()
     {
-        DoubleIntegratorLimits<2> l;
-        l.pLow.setConstant(0.0);
-        l.pHigh.setConstant(10.0);
-        l.vMax = 2.0;
-        l.aMax = 1.5;
-        return l;
+        return DoubleIntegratorLimits<2>::box(0.0, 10.0, 2.0, 1.5);
     }
 
     DoubleIntegratorVector<2> rest(double x, double y)

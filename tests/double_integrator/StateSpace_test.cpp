@@ -29,12 +29,7 @@ namespace
     template <int D>
     DoubleIntegratorLimits<D> limits()
     {
-        DoubleIntegratorLimits<D> l;
-        l.pLow.setConstant(-5.0);
-        l.pHigh.setConstant(5.0);
-        l.vMax = 2.0;
-        l.aMax = 1.5;
-        return l;
+        return DoubleIntegratorLimits<D>::box(-5.0, 5.0, 2.0, 1.5);
     }
 
     template <int D>

@@ -31,6 +31,17 @@ namespace kinosteer
         double vMax{2.0};                                     ///< |vᵢ| ≤ vMax, m/s
         double aMax{1.0};                                     ///< |aᵢ| ≤ aMax, m/s²
 
+        /// Limits with the position range [@p low, @p high] on every axis (not validated).
+        static DoubleIntegratorLimits box(double low, double high, double vMax, double aMax)
+        {
+            DoubleIntegratorLimits l;
+            l.pLow.setConstant(low);
+            l.pHigh.setConstant(high);
+            l.vMax = vMax;
+            l.aMax = aMax;
+            return l;
+        }
+
         /// @throws std::invalid_argument when a bound is not finite, pLow ≥ pHigh on an axis,
         ///         or vMax / aMax is not positive.
         void validate() const
