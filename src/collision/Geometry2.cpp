@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "kinosteer/core/Angle.h"
@@ -547,24 +548,39 @@ namespace kinosteer::collision
             placeAll(m.start, body, a.start);
             return a;
         }
+        /// The steps both sweptVerdict overloads take before the exact arc tests.
+        /// @p atLeast(polygon, d): the obstacle is at least d from the polygon. Returns the
+        /// verdict when these steps decide it; otherwise fills @p a and @p lim (the distance the
+        /// arcs must keep) for the arc tests.
+        template <class AtLeast>
+        std::optional<SweepVerdict> verdictBeforeArcs(const std::vector<Vec2> &body, const std::vector<Vec2> &hull,
+                                                      const RigidSweep2 &m, double thr, bool exactArcs,
+                                                      AtLeast atLeast, ArcSetup &a, double &lim)
+        {
+            if (atLeast(hull, thr))
+                return SweepVerdict::Clear;
+            if (!isTurning(m))
+                return SweepVerdict::Blocked;  // the hull is the swept region
+            if (!exactArcs)
+                return SweepVerdict::Unknown;
+            a = arcSetup(body, m);
+            if (!a.ok)
+                return SweepVerdict::Unknown;
+            lim = thr + arcRounding(a.centre, a.radius);
+            if (!atLeast(a.start, lim))
+                return SweepVerdict::Blocked;
+            return std::nullopt;
+        }
     }  // namespace
 
     SweepVerdict sweptVerdict(const std::vector<Vec2> &body, const std::vector<Vec2> &hull, const RigidSweep2 &m,
                               const std::vector<Vec2> &obstacle, double threshold, double tolerance, bool exactArcs)
     {
-        const double thr = threshold + tolerance;
-        if (distanceAtLeast(hull, obstacle, thr))
-            return SweepVerdict::Clear;
-        if (!isTurning(m))
-            return SweepVerdict::Blocked;  // the hull is the swept region
-        if (!exactArcs)
-            return SweepVerdict::Unknown;
-        const ArcSetup a = arcSetup(body, m);
-        if (!a.ok)
-            return SweepVerdict::Unknown;
-        const double lim = thr + arcRounding(a.centre, a.radius);
-        if (!distanceAtLeast(a.start, obstacle, lim))
-            return SweepVerdict::Blocked;
+        ArcSetup a;
+        double lim = 0.0;
+        const auto atLeast = [&](const std::vector<Vec2> &poly, double d) { return distanceAtLeast(poly, obstacle, d); };
+        if (const auto v = verdictBeforeArcs(body, hull, m, threshold + tolerance, exactArcs, atLeast, a, lim))
+            return *v;
         const std::size_t n = a.start.size(), o = obstacle.size();
         // robot-vertex arcs against obstacle edges
         for (std::size_t i = 0; i < n; ++i)
@@ -608,19 +624,11 @@ namespace kinosteer::collision
     SweepVerdict sweptVerdict(const std::vector<Vec2> &body, const std::vector<Vec2> &hull, const RigidSweep2 &m,
                               Vec2 c, double r, double threshold, double tolerance, bool exactArcs)
     {
-        const double thr = threshold + tolerance;
-        if (signedDistance(c, hull) - r >= thr)
-            return SweepVerdict::Clear;
-        if (!isTurning(m))
-            return SweepVerdict::Blocked;
-        if (!exactArcs)
-            return SweepVerdict::Unknown;
-        const ArcSetup a = arcSetup(body, m);
-        if (!a.ok)
-            return SweepVerdict::Unknown;
-        const double lim = thr + arcRounding(a.centre, a.radius);
-        if (signedDistance(c, a.start) - r < lim)
-            return SweepVerdict::Blocked;
+        ArcSetup a;
+        double lim = 0.0;
+        const auto atLeast = [&](const std::vector<Vec2> &poly, double d) { return signedDistance(c, poly) - r >= d; };
+        if (const auto v = verdictBeforeArcs(body, hull, m, threshold + tolerance, exactArcs, atLeast, a, lim))
+            return *v;
         const std::size_t n = a.start.size();
         Vec2 u = c - a.centre;
         const double ru = norm(u);

@@ -389,9 +389,6 @@ namespace kinosteer
                 }
                 return b;
             }
-
-        private:
-            Shared() = default;
         };
 
         /// Slack of the sign pre-tests below: an angle whose sine is below −kPreSlack is

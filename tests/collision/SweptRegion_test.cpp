@@ -350,6 +350,25 @@ namespace
     {
         return o.disc ? signedDistance(placed, o.c, o.r) : signedDistance(placed, o.poly);
     }
+
+    /// The reference clearance of motion @p m sampled at @p steps + 1 evenly spaced poses, and
+    /// half the distance any footprint point moves between two samples (so the true minimum
+    /// is at least least − halfStep).
+    struct SampledClearance
+    {
+        double least{INFINITY};
+        double halfStep{0.0};
+    };
+
+    SampledClearance sampledClearance(const test::RefWorld &w, const Footprint &f, const RigidSweep2 &m, int steps)
+    {
+        SampledClearance out;
+        for (int j = 0; j <= steps; ++j)
+            out.least = std::min(out.least, test::refClearance(w, f, m.poseAt(m.duration * j / steps)));
+        const double speed = std::hypot(m.vx, m.vy) + std::fabs(m.omega) * f.radius();
+        out.halfStep = 0.5 * speed * m.duration / steps;
+        return out;
+    }
 }  // namespace
 
 TEST(SweptRegion, VerdictsAgreeWithDenseSampling)
@@ -468,12 +487,8 @@ TEST(SweptRegion, CheckerSweepAgreesWithReferenceClearance)
             }
             EXPECT_NE(checker.sweep(m, kDefaultContactMargin, SweepTest::HullOnly),
                       v == SweepVerdict::Clear ? SweepVerdict::Blocked : SweepVerdict::Clear);
-            const int steps = 2000;
-            double dense = INFINITY;
-            for (int j = 0; j <= steps; ++j)
-                dense = std::min(dense, test::refClearance(w, f, m.poseAt(m.duration * j / steps)));
-            const double speed = std::hypot(m.vx, m.vy) + std::fabs(m.omega) * f.radius();
-            const double step = 0.5 * speed * m.duration / steps;
+            const SampledClearance sc = sampledClearance(w, f, m, 2000);
+            const double dense = sc.least, step = sc.halfStep;
             if (v == SweepVerdict::Clear)
             {
                 ++clear;
@@ -568,12 +583,8 @@ TEST(SweptRegion, MultiPartFootprintAgreesWithReferenceClearance)
         m.vy *= s;
         const SweepVerdict v = checker.sweep(m, kDefaultContactMargin);
         ASSERT_NE(v, SweepVerdict::Unknown);
-        const int steps = 1500;
-        double dense = INFINITY;
-        for (int j = 0; j <= steps; ++j)
-            dense = std::min(dense, test::refClearance(w, parts, m.poseAt(m.duration * j / steps)));
-        const double speed = std::hypot(m.vx, m.vy) + std::fabs(m.omega) * parts.radius();
-        const double step = 0.5 * speed * m.duration / steps;
+        const SampledClearance sc = sampledClearance(w, parts, m, 1500);
+        const double dense = sc.least, step = sc.halfStep;
         if (v == SweepVerdict::Clear)
         {
             ++clear;

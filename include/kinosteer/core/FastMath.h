@@ -170,6 +170,19 @@ namespace kinosteer
         omcb = detail::kQuadOmc[qb][0] + detail::kQuadOmc[qb][1] * S[1] + detail::kQuadOmc[qb][2] * O[1];
     }
 
+    namespace detail
+    {
+        /// x minus the nearest multiple of 2π, for |x| < 1e5 (Cody–Waite: 2π as a head with 33
+        /// significant bits, so k·head is exact for |k| < 2²⁰, plus a tail).
+        inline double reduceTwoPi(double x)
+        {
+            constexpr double kTwoPiHi = 6.2831853069365025;     // 0x1.921fb544p+2
+            constexpr double kTwoPiLo = 2.430840202602477e-10;  // 2π − kTwoPiHi
+            const double k = std::nearbyint(x * (1.0 / kTwoPi));
+            return (x - k * kTwoPiHi) - k * kTwoPiLo;
+        }
+    }  // namespace detail
+
     /// sin and cos of a finite @p x; arguments beyond ±π are reduced by multiples of 2π
     /// (exactly for |x| < 1e5; larger arguments fall back to the C library).
     inline void fastSinCos(double x, double &s, double &c)
@@ -182,12 +195,7 @@ namespace kinosteer
                 c = std::cos(x);
                 return;
             }
-            // Cody–Waite: 2π as a head with 33 significant bits (k·head is exact for
-            // |k| < 2²⁰) plus a tail.
-            constexpr double kTwoPiHi = 6.2831853069365025;     // 0x1.921fb544p+2
-            constexpr double kTwoPiLo = 2.430840202602477e-10;  // 2π − kTwoPiHi
-            const double k = std::nearbyint(x * (1.0 / kTwoPi));
-            x = (x - k * kTwoPiHi) - k * kTwoPiLo;
+            x = detail::reduceTwoPi(x);
         }
         sinCosPi(x, s, c);
     }
@@ -204,10 +212,7 @@ namespace kinosteer
                 omc = 1.0 - std::cos(x);
                 return;
             }
-            constexpr double kTwoPiHi = 6.2831853069365025;     // 0x1.921fb544p+2
-            constexpr double kTwoPiLo = 2.430840202602477e-10;  // 2π − kTwoPiHi
-            const double k = std::nearbyint(x * (1.0 / kTwoPi));
-            x = (x - k * kTwoPiHi) - k * kTwoPiLo;
+            x = detail::reduceTwoPi(x);
         }
         sinOmc(x, s, omc);
     }
