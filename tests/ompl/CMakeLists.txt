@@ -3,3 +3,5 @@ kinosteer_add_test(ompl_CarStateSpaces_test SOURCES CarStateSpaces_test.cpp TIME
 if(NOT KINOSTEER_SANITIZE)
   kinosteer_add_test(ompl_NoAllocation_test SOURCES NoAllocation_test.cpp)
 endif()
+kinosteer_add_test(ompl_ValidSegmentCount_test SOURCES ValidSegmentCount_test.cpp)
+kinosteer_add_test(ompl_InformedSampling_test SOURCES InformedSampling_test.cpp)

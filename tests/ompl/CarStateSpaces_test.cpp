@@ -145,9 +145,9 @@ TEST(CarStateSpaces, DropInForOmplClasses)
         ASSERT_NEAR(ours->distance(a.get(), m.get()) + ours->distance(m.get(), b.get()), d, 1e-9);
         ASSERT_NEAR(ours->distance(a.get(), m.get()), 0.5 * d, 1e-9);
         samePoint += test::poseError(poseOf(m.get()), poseOf(mo.get()), 1.7) <= 1e-9;
-        // validSegmentCount follows the path length.
-        EXPECT_EQ(ours->validSegmentCount(a.get(), b.get()),
-                  static_cast<unsigned int>(std::ceil(d / ours->getLongestValidSegmentLength())));
+        // validSegmentCount follows the path length and its turning, never below OMPL's
+        // compound rule (ValidSegmentCount_test checks that on 10⁵ pairs).
+        EXPECT_GE(ours->validSegmentCount(a.get(), b.get()), theirs->validSegmentCount(a.get(), b.get()));
     }
     EXPECT_GT(equalRs, 4900u);
     EXPECT_GT(samePoint, 4900u) << "outside ties, the same path as OMPL's";

@@ -3,8 +3,8 @@
 /// The generic OMPL adapter for systems on Rⁿ with an analytical steering function — the
 /// Rⁿ counterpart of SE2SteeringStateSpace: `distance()` is the steering cost,
 /// `interpolate()` follows the exact steering trajectory, and `validSegmentCount()`
-/// follows the trajectory's workspace length. Every geometric planner then connects
-/// states analytically.
+/// follows the trajectory's workspace length, never below OMPL's RealVectorStateSpace rule.
+/// Every geometric planner then connects states analytically.
 ///
 /// A Steering type provides (all const, all allocation-free):
 /// @code
@@ -100,16 +100,24 @@ namespace kinosteer
             setVector(state, steering_.sample(p, std::clamp(t, 0.0, 1.0)));
         }
 
-        /// Number of segments a motion is checked in: follows the path's workspace length.
+        /// Number of segments a motion is checked in. With L the trajectory's workspace length
+        /// (Steering::length), δ the longest-valid-segment fraction of the workspace extent
+        /// (Steering::lengthBound), δ_n the same fraction of the diagonal of the whole box in
+        /// Rⁿ and f the valid segment count factor:
+        /// @f[ n = f\cdot\max\bigl(1,\; \lceil L/\delta\rceil,\; \lceil \|x_2 - x_1\|/\delta_n\rceil\bigr). @f]
+        /// The last term is OMPL's RealVectorStateSpace rule for the same bounds and fraction
+        /// (its getMaximumExtent() is that diagonal; ‖·‖ is RealVectorStateSpace::distance),
+        /// so n is never below OMPL's count.
         unsigned int validSegmentCount(const ompl::base::State *s1, const ompl::base::State *s2) const override
         {
-            return validSegmentCount(path(s1, s2));
+            return segmentCount(path(s1, s2), ompl::base::RealVectorStateSpace::distance(s1, s2));
         }
 
+        /// The same rule for an already solved path (what motion validators use); the chord
+        /// ‖x₂ − x₁‖ is taken from the path's own ends.
         unsigned int validSegmentCount(const Path &p) const
         {
-            const double segments = std::ceil(steering_.length(p) / segmentLength_);
-            return longestValidSegmentCountFactor_ * static_cast<unsigned int>(std::max(1.0, segments));
+            return segmentCount(p, (steering_.sample(p, 1.0) - steering_.sample(p, 0.0)).norm());
         }
 
         /// An upper bound of the steering cost between any two states inside the bounds.
@@ -130,7 +138,12 @@ namespace kinosteer
             segmentLength_ = longestValidSegmentFraction_ * steering_.lengthBound(low, high);
             if (!(segmentLength_ > 0.0))
                 throw std::invalid_argument("RealVectorSteeringStateSpace: the bounds give no workspace extent");
+            stateSegmentLength_ = longestValidSegmentFraction_ * ompl::base::RealVectorStateSpace::getMaximumExtent();
         }
+
+        /// Longest valid segment of the workspace, metres: the fraction of Steering::lengthBound
+        /// (set by setup()).
+        double workspaceSegmentLength() const { return segmentLength_; }
 
         bool isMetricSpace() const override { return steering_.metric(); }
         bool hasSymmetricDistance() const override { return steering_.symmetric(); }
@@ -207,5 +220,16 @@ namespace kinosteer
 
         Steering steering_;
         double segmentLength_{1.0};
+        /// OMPL's longest valid segment: the fraction of the diagonal of the box in Rⁿ.
+        double stateSegmentLength_{1.0};
+
+    private:
+        /// The rule of validSegmentCount() for a trajectory whose ends are @p chord apart in Rⁿ.
+        unsigned int segmentCount(const Path &p, double chord) const
+        {
+            const double byLength = std::ceil(steering_.length(p) / segmentLength_);
+            const double byChord = std::ceil(chord / stateSegmentLength_);
+            return longestValidSegmentCountFactor_ * static_cast<unsigned int>(std::max({1.0, byLength, byChord}));
+        }
     };
 }  // namespace kinosteer

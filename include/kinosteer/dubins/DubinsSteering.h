@@ -8,6 +8,7 @@
 #include <cstddef>
 
 #include "kinosteer/core/CarPath.h"
+#include "kinosteer/core/CarPathTurning.h"
 #include "kinosteer/core/Pose2.h"
 
 namespace kinosteer
@@ -82,6 +83,8 @@ namespace kinosteer
         double cost(const DubinsPath &p) const { return p.length(); }
         double cost(const Pose2 &from, const Pose2 &to) const { return distance(from, to); }
         double length(const DubinsPath &p) const { return p.length(); }
+        /// Total absolute turning Σ|lᵢ|/ρ over the arcs, radians (carPathTurning).
+        double turning(const DubinsPath &p) const { return carPathTurning(p.path); }
         Pose2 sample(const Pose2 &from, const DubinsPath &p, double fraction) const
         {
             return poseAlong(from, p.path, fraction * p.length());

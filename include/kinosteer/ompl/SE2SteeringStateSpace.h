@@ -2,8 +2,9 @@
 /// @file SE2SteeringStateSpace.h
 /// The generic OMPL adapter for systems on SE(2) with an analytical steering function:
 /// `distance()` is the steering cost, `interpolate()` follows the exact steering path, and
-/// `validSegmentCount()` follows the path's arc length. Every geometric planner (RRT, RRT*,
-/// KPIECE1, SST, PRM*, BIT*, …) then connects states analytically.
+/// `validSegmentCount()` follows the path's arc length and its turning, never below OMPL's
+/// own SE(2) rule. Every geometric planner (RRT, RRT*, KPIECE1, SST, PRM*, BIT*, …) then
+/// connects states analytically.
 ///
 /// A Steering type provides (all const, all allocation-free):
 /// @code
@@ -13,6 +14,7 @@
 ///   // optional: double cost(const Pose2 &from, const Pose2 &to) const — the same value
 ///   // without building the path (distance() prefers it)
 ///   double length(const Path &) const;                   // workspace arc length, metres
+///   double turning(const Path &) const;                  // total absolute turning Σ|Δθ|, rad (≥ |wrap(θ_end − θ_start)|)
 ///   Pose2 sample(const Pose2 &from, const Path &, double fraction) const;  // fraction ∈ [0, 1]
 ///   double costBound(double diagonal) const;             // ≥ cost of any path inside a box with this diagonal
 ///   bool symmetric() const;                              // cost(a→b) == cost(b→a)
@@ -22,6 +24,7 @@
 
 #include <ompl/base/spaces/SE2StateSpace.h>
 
+#include <algorithm>
 #include <cmath>
 #include <type_traits>
 #include <utility>
@@ -47,12 +50,37 @@ namespace kinosteer
     }
 
     /// OMPL state space type ids of Kinosteer's spaces (above OMPL's own).
+    ///
+    /// **The type-id rule.** OMPL 1.5.2 keys one behaviour on the type id: with the default
+    /// PathLengthOptimizationObjective, informed planners (BIT*, ABIT*, AIT*, InformedRRT*,
+    /// SORRT*, RRT*/RRTXstatic with informed sampling) build a PathLengthDirectInfSampler, which
+    /// accepts STATE_SPACE_SE2 (and R^n, SE(3)) and keeps only states inside the Euclidean
+    /// ellipse ‖p − p_start‖ + ‖p_goal − p‖ < c of the positions, any heading. That is
+    /// admissible exactly when every connection costs at least the Euclidean distance of its
+    /// positions. So a space reports ompl::base::STATE_SPACE_SE2 when that holds and keeps its
+    /// Kinosteer id otherwise, so that OMPL refuses (throws) rather than silently discarding
+    /// states on improving paths:
+    /// - Dubins: STATE_SPACE_SE2 (cost = length ≥ ‖Δp‖);
+    /// - Reeds–Shepp: STATE_SPACE_SE2 when reverse_weight ≥ 1 (cost ≥ L_f + L_r ≥ ‖Δp‖; a cusp
+    ///   cost only adds), else STATE_SPACE_KINOSTEER_REEDS_SHEPP (a reverse move of length L
+    ///   costs w·L < L);
+    /// - unicycle sinusoid: STATE_SPACE_SE2 when v_max ≤ 1 m/s (cost = duration T ≥ ‖Δp‖/v_max
+    ///   ≥ ‖Δp‖ numerically), else STATE_SPACE_KINOSTEER_UNICYCLE_SINUSOID;
+    /// - fixed-final-state double integrator: STATE_SPACE_KINOSTEER_DOUBLE_INTEGRATOR (a coasting
+    ///   state covers ‖v‖τ metres for a cost ≈ τ: no Euclidean bound);
+    /// - LQR double integrator: STATE_SPACE_KINOSTEER_LQR_DOUBLE_INTEGRATOR (a squared norm: no
+    ///   positive lower bound of a chain's cost at all).
+    /// kinosteer::informedSamplingUnsupportedWithDefaultObjective() states the reason per space,
+    /// and kinosteer::SteeringPathLengthObjective (ompl/SteeringInformedSampler.h) gives informed
+    /// sampling with admissible bounds on all of them but the LQR space. Code that needs to know
+    /// which Kinosteer space it has should use dynamic_cast, not the type id.
     enum KinosteerStateSpaceType
     {
-        STATE_SPACE_KINOSTEER_DUBINS = ompl::base::STATE_SPACE_TYPE_COUNT + 100,
-        STATE_SPACE_KINOSTEER_REEDS_SHEPP,
-        STATE_SPACE_KINOSTEER_UNICYCLE_SINUSOID,
-        STATE_SPACE_KINOSTEER_DOUBLE_INTEGRATOR
+        STATE_SPACE_KINOSTEER_DUBINS = ompl::base::STATE_SPACE_TYPE_COUNT + 100,  ///< unused: Dubins is SE(2)
+        STATE_SPACE_KINOSTEER_REEDS_SHEPP,                                        ///< reverse_weight < 1
+        STATE_SPACE_KINOSTEER_UNICYCLE_SINUSOID,                                  ///< v_max > 1 m/s
+        STATE_SPACE_KINOSTEER_DOUBLE_INTEGRATOR,                                  ///< fixed final state
+        STATE_SPACE_KINOSTEER_LQR_DOUBLE_INTEGRATOR                               ///< LQR cost-to-go
     };
 
     namespace detail
@@ -122,18 +150,32 @@ namespace kinosteer
             setPose(state, steering_.sample(start, p, t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t)));
         }
 
-        /// Number of segments a motion is checked in: follows the path's arc length.
+        /// Number of segments a motion is checked in. With L the path's workspace arc length,
+        /// Θ its total absolute turning (Steering::turning), δ_pos and δ_θ the longest valid
+        /// segment lengths of the R² and SO(2) components and f, f_pos, f_θ the valid segment
+        /// count factors of this space and of the components:
+        /// @f[ n = f\cdot\max\bigl(1,\; f_{pos}\lceil L'/\delta_{pos}\rceil,\; f_\theta\lceil \Theta'/\delta_\theta\rceil\bigr),
+        ///     \quad L' = \max(L, \|p_2 - p_1\|),\; \Theta' = \max(\Theta, |\mathrm{wrap}(\theta_2 - \theta_1)|). @f]
+        /// OMPL's SE2StateSpace, DubinsStateSpace and ReedsSheppStateSpace use
+        /// CompoundStateSpace's rule max(f_pos⌈‖Δp‖/δ_pos⌉, f_θ⌈|Δθ|/δ_θ⌉) with the same
+        /// components; ‖Δp‖ and |Δθ| enter L', Θ' through the components' own distance(), so
+        /// n is never below OMPL's count for the same bounds and fraction (a U-turn gets as
+        /// many checks for its turning as OMPL gives it, not only for its length).
         unsigned int validSegmentCount(const ompl::base::State *s1, const ompl::base::State *s2) const override
         {
-            return validSegmentCount(path(s1, s2));
+            const auto *c1 = s1->as<ompl::base::CompoundState>();
+            const auto *c2 = s2->as<ompl::base::CompoundState>();
+            return segmentCount(path(s1, s2), components_[0]->distance(c1->components[0], c2->components[0]),
+                                components_[1]->distance(c1->components[1], c2->components[1]));
         }
 
+        /// The same rule for an already solved path (what motion validators use); the chord
+        /// ‖Δp‖ and |wrap(Δθ)| are taken from the path's own end (sampled from the origin).
         unsigned int validSegmentCount(const Path &p) const
         {
-            return longestValidSegmentCountFactor_ *
-                   static_cast<unsigned int>(std::ceil(steering_.length(p) / longestValidSegment_));
+            const Pose2 end = steering_.sample(Pose2{}, p, 1.0);
+            return segmentCount(p, std::sqrt(end.x * end.x + end.y * end.y), std::fabs(wrapPi(end.theta)));
         }
-
         /// An upper bound of the steering cost between any two states inside the bounds.
         double getMaximumExtent() const override
         {
@@ -168,5 +210,21 @@ namespace kinosteer
 
     protected:
         Steering steering_;
+
+    private:
+        /// The rule of validSegmentCount() for a path whose end points are @p chord metres
+        /// and @p headingChange radians apart.
+        unsigned int segmentCount(const Path &p, double chord, double headingChange) const
+        {
+            const ompl::base::StateSpace &position = *components_[0];
+            const ompl::base::StateSpace &heading = *components_[1];
+            const double length = std::max(steering_.length(p), chord);
+            const double turning = std::max(steering_.turning(p), headingChange);
+            const unsigned int byLength = position.getValidSegmentCountFactor() *
+                static_cast<unsigned int>(std::ceil(length / position.getLongestValidSegmentLength()));
+            const unsigned int byTurning = heading.getValidSegmentCountFactor() *
+                static_cast<unsigned int>(std::ceil(turning / heading.getLongestValidSegmentLength()));
+            return longestValidSegmentCountFactor_ * std::max({1u, byLength, byTurning});
+        }
     };
 }  // namespace kinosteer

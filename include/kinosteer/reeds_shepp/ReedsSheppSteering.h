@@ -26,6 +26,7 @@
 #include <cstddef>
 
 #include "kinosteer/core/CarPath.h"
+#include "kinosteer/core/CarPathTurning.h"
 #include "kinosteer/core/Pose2.h"
 
 namespace kinosteer
@@ -108,6 +109,8 @@ namespace kinosteer
         double cost(const ReedsSheppPath &p) const { return p.cost; }
         double cost(const Pose2 &from, const Pose2 &to) const { return distance(from, to); }
         double length(const ReedsSheppPath &p) const { return p.length(); }
+        /// Total absolute turning Σ|lᵢ|/ρ over the arcs, radians (carPathTurning).
+        double turning(const ReedsSheppPath &p) const { return carPathTurning(p.path); }
         Pose2 sample(const Pose2 &from, const ReedsSheppPath &p, double fraction) const
         {
             return poseAlong(from, p.path, fraction * p.length());

@@ -54,6 +54,7 @@
 /// √(lateral offset): the steering cost is continuous but not Lipschitz, as for every
 /// steering of a nonholonomic system (ball-box theorem).
 
+#include <cmath>
 #include <cstdint>
 
 #include "kinosteer/core/Angle.h"
@@ -136,6 +137,12 @@ namespace kinosteer
         /// a local minimum of |v| between samples is searched (golden section) for a pair of
         /// close sign changes. About 3 µs.
         double length(const Path &p) const;
+
+        /// Total absolute turning ∫|ω| dt, radians, exact: the heading is z1 (+ a constant),
+        /// which phase 1 moves monotonically by Δz1 and phase 2 moves by α(1 − cos φ),
+        /// φ ∈ [0, 2π] — out to 2α at φ = π and back:
+        /// @f[ \Theta = |\Delta z_1| + 4|\alpha|. @f]
+        double turning(const Path &p) const { return std::fabs(p.dz1) + 4.0 * std::fabs(p.alpha); }
 
         /// Pose at time @p t seconds (clamped to [0, T]) of the maneuver started at @p from.
         /// Closed form; the heading is not wrapped.
