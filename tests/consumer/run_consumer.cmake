@@ -18,6 +18,7 @@ run(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/build"
     "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}" ${extra})
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/kinosteer_consumer")
+run("${WORK_DIR}/build/kinosteer_drop_in")
 # The installed harness loads the external plugin by name from --plugin-path.
 run("${prefix}/bin/kinosteer_benchmark" "${CONSUMER_SOURCE_DIR}/external.cfg" --quiet
     --plugin-path "${WORK_DIR}/build" --output "${WORK_DIR}/external-out")
