@@ -145,18 +145,21 @@ namespace kinosteer::dropin
     class UserValidityChecker : public ob::StateValidityChecker
     {
     public:
-        UserValidityChecker(const ob::SpaceInformationPtr &si, std::shared_ptr<const collision::CollisionChecker> c)
-          : ob::StateValidityChecker(si), checker_(std::move(c))
+        /// Valid when the footprint keeps clearance ≥ @p margin (0: no overlap).
+        UserValidityChecker(const ob::SpaceInformationPtr &si, std::shared_ptr<const collision::CollisionChecker> c,
+                            double margin = kUserMargin)
+          : ob::StateValidityChecker(si), checker_(std::move(c)), margin_(margin)
         {
         }
         bool isValid(const ob::State *s) const override
         {
             const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
-            return checker_->clearance(Pose2{se2->getX(), se2->getY(), se2->getYaw()}) >= kUserMargin;
+            return checker_->clearance(Pose2{se2->getX(), se2->getY(), se2->getYaw()}) >= margin_;
         }
 
     private:
         std::shared_ptr<const collision::CollisionChecker> checker_;
+        double margin_;
     };
 
     /// How long a run plans: an iteration count (deterministic) or seconds.
@@ -240,8 +243,10 @@ namespace kinosteer::dropin
         return least;
     }
 
-    /// One seeded RRT* run of @p variant on @p car.
-    inline Outcome plan(const ParkingLot &lot, Car car, Variant variant, std::uint32_t seed, Budget budget)
+    /// One seeded RRT* run of @p variant on @p car; the user's checker keeps @p margin, the
+    /// footprint validator uses δ = @p delta.
+    inline Outcome plan(const ParkingLot &lot, Car car, Variant variant, std::uint32_t seed, Budget budget,
+                        double margin = kUserMargin, double delta = kUserMargin)
     {
         const auto level = ompl::msg::getLogLevel();
         ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // reseeding after the first run logs an error
@@ -265,7 +270,7 @@ namespace kinosteer::dropin
 
         og::SimpleSetup ss(space);
         const ob::SpaceInformationPtr &si = ss.getSpaceInformation();
-        ss.setStateValidityChecker(std::make_shared<UserValidityChecker>(si, lot.checker));
+        ss.setStateValidityChecker(std::make_shared<UserValidityChecker>(si, lot.checker, margin));
         ob::MotionValidatorPtr validator;
         switch (variant)
         {
@@ -274,7 +279,7 @@ namespace kinosteer::dropin
                 validator = std::make_shared<ob::DiscreteMotionValidator>(si);
                 break;
             case Variant::OursFootprint:
-                validator = makeSteeringMotionValidator(si, lot.footprintRadius, kUserMargin);
+                validator = makeSteeringMotionValidator(si, lot.footprintRadius, delta);
                 break;
             case Variant::OursContinuous:
                 validator = std::make_shared<collision::ContinuousMotionValidator>(si, lot.checker);
