@@ -6,6 +6,6 @@ namespace kinosteer
       : SE2SteeringStateSpace<DubinsSteering>(DubinsSteering(turningRadius))
     {
         setName("KinosteerDubins" + getName());
-        type_ = STATE_SPACE_KINOSTEER_DUBINS;
+        type_ = ompl::base::STATE_SPACE_SE2;  // cost = length ≥ Euclidean distance (type-id rule, SE2SteeringStateSpace.h)
     }
 }  // namespace kinosteer

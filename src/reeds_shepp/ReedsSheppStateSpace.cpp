@@ -6,6 +6,7 @@ namespace kinosteer
       : SE2SteeringStateSpace<ReedsSheppSteering>(ReedsSheppSteering(turningRadius, cost))
     {
         setName("KinosteerReedsShepp" + getName());
-        type_ = STATE_SPACE_KINOSTEER_REEDS_SHEPP;
+        // Type-id rule (SE2SteeringStateSpace.h): SE(2) when cost ≥ Euclidean distance, i.e. w_rev ≥ 1.
+        type_ = cost.reverseWeight >= 1.0 ? ompl::base::STATE_SPACE_SE2 : STATE_SPACE_KINOSTEER_REEDS_SHEPP;
     }
 }  // namespace kinosteer

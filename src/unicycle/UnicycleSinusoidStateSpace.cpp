@@ -10,7 +10,8 @@ namespace kinosteer
       : SE2SteeringStateSpace<UnicycleSinusoidSteering>(UnicycleSinusoidSteering(vMax, omegaMax))
     {
         setName("UnicycleSinusoid" + getName());
-        type_ = STATE_SPACE_KINOSTEER_UNICYCLE_SINUSOID;
+        // Type-id rule (SE2SteeringStateSpace.h): the cost T ≥ ‖Δp‖/v_max is ≥ ‖Δp‖ iff v_max ≤ 1 m/s.
+        type_ = vMax <= 1.0 ? ompl::base::STATE_SPACE_SE2 : STATE_SPACE_KINOSTEER_UNICYCLE_SINUSOID;
     }
 
     void UnicycleSinusoidStateSpace::sanityChecks() const

@@ -61,7 +61,10 @@ namespace
         EXPECT_FALSE(space.isMetricSpace());
         EXPECT_FALSE(space.hasSymmetricDistance());
         EXPECT_FALSE(space.hasSymmetricInterpolate());
+        // Type-id rule (SE2SteeringStateSpace.h): no Euclidean lower bound of the cost, so the
+        // space keeps its Kinosteer id and OMPL's Euclidean informed sampler refuses it.
         EXPECT_EQ(space.getType(), STATE_SPACE_KINOSTEER_DOUBLE_INTEGRATOR);
+        EXPECT_NE(space.getType(), ob::STATE_SPACE_REAL_VECTOR);
         EXPECT_EQ(space.getDimension(), 2u * D);
         EXPECT_NO_THROW(space.sanityChecks());
 

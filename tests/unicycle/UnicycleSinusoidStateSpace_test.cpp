@@ -64,7 +64,12 @@ TEST(UnicycleSinusoidStateSpace, SaysItIsNeitherMetricNorSymmetric)
     EXPECT_FALSE(space->isMetricSpace());
     EXPECT_FALSE(space->hasSymmetricDistance());
     EXPECT_FALSE(space->hasSymmetricInterpolate());
-    EXPECT_EQ(space->getType(), STATE_SPACE_KINOSTEER_UNICYCLE_SINUSOID);
+    // Type-id rule (SE2SteeringStateSpace.h): SE(2) to OMPL exactly when the cost T (s) is at
+    // least the Euclidean distance (m), i.e. when v_max ≤ 1 m/s, so that OMPL's Euclidean
+    // informed sampler is admissible; a Kinosteer id (OMPL refuses) above that speed.
+    EXPECT_EQ(space->getType(), ob::STATE_SPACE_SE2);
+    EXPECT_EQ(makeSpace(0.5, 2.0)->getType(), ob::STATE_SPACE_SE2);
+    EXPECT_EQ(makeSpace(1.5, 1.0)->getType(), STATE_SPACE_KINOSTEER_UNICYCLE_SINUSOID);
     EXPECT_NE(space->getName().find("UnicycleSinusoid"), std::string::npos);
     // And it really is asymmetric: a pair whose two directions cost differently.
     ob::ScopedState<> a(space), b(space);

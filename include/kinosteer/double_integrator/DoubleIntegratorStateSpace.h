@@ -46,7 +46,7 @@ namespace kinosteer
           : RealVectorSteeringStateSpace<FixedFinalStateSteering<D>>(FixedFinalStateSteering<D>(limits, r))
         {
             this->setName("DoubleIntegrator" + std::to_string(D) + "D" + this->getName());
-            this->type_ = STATE_SPACE_KINOSTEER_DOUBLE_INTEGRATOR;
+            this->type_ = STATE_SPACE_KINOSTEER_DOUBLE_INTEGRATOR;  // no Euclidean bound (type-id rule, SE2SteeringStateSpace.h)
             this->setBounds(doubleIntegratorBounds(limits));
         }
     };

@@ -29,7 +29,7 @@ namespace kinosteer
           : ompl::base::RealVectorStateSpace(2 * D), P_(steering.P())
         {
             setName("LqrDoubleIntegrator" + std::to_string(D) + "D" + getName());
-            type_ = STATE_SPACE_KINOSTEER_DOUBLE_INTEGRATOR;
+            type_ = STATE_SPACE_KINOSTEER_LQR_DOUBLE_INTEGRATOR;  // no lower bound at all (type-id rule, SE2SteeringStateSpace.h)
             setBounds(doubleIntegratorBounds(steering.limits()));
             lambdaMax_ = Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 2 * D, 2 * D>>(P_).eigenvalues()(2 * D - 1);
         }
