@@ -50,13 +50,14 @@ namespace kinosteer::collision
 
     PlanarProblem parsePlanarProblem(const std::string &text, const std::string &source)
     {
-        PlanarProblem p;
+        std::map<std::string, std::string> keys;
         std::istringstream in(text);
         std::string line, section;
         while (std::getline(in, line))
         {
-            line = trim(line);
-            if (line.empty() || line[0] == '#' || line[0] == ';')
+            // '#' starts a comment anywhere on a line (Boost.Program_options, as OMPL.app).
+            line = trim(line.substr(0, line.find('#')));
+            if (line.empty() || line[0] == ';')
                 continue;
             if (line.front() == '[' && line.back() == ']')
             {
@@ -68,8 +69,17 @@ namespace kinosteer::collision
             const auto eq = line.find('=');
             if (eq == std::string::npos)
                 continue;
-            p.keys[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
+            keys[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
         }
+        return planarProblemFromKeys(std::move(keys), "", source);
+    }
+
+    PlanarProblem planarProblemFromKeys(std::map<std::string, std::string> keys, const std::string &configPath,
+                                        const std::string &source)
+    {
+        PlanarProblem p;
+        p.configPath = configPath;
+        p.keys = std::move(keys);
         if (auto it = p.keys.find("name"); it != p.keys.end())
             p.name = it->second;
         p.start = {number(p.keys, "start.x", source), number(p.keys, "start.y", source),

@@ -42,23 +42,31 @@ namespace kinosteer::harness
     {
         IniConfig cfg;
         cfg.path_ = path;
-        std::istringstream in(text);
+        // A UTF-8 byte order mark (editors on some systems write one) is not part of the text.
+        const bool bom = text.compare(0, 3, "\xEF\xBB\xBF") == 0;
+        std::istringstream in(bom ? text.substr(3) : text);
         std::string raw, section;
         int lineNo = 0;
         while (std::getline(in, raw))
         {
             ++lineNo;
-            std::string line = trim(raw);
-            if (line.empty() || line[0] == '#' || line[0] == ';')
+            if (raw.find('\0') != std::string::npos)
+                throw ConfigError(path + ":" + std::to_string(lineNo) + ": the line holds a NUL byte");
+            // Boost.Program_options' rule, which OMPL.app's configs follow: '#' starts a
+            // comment anywhere on a line. A line starting with ';' is a comment too.
+            std::string line = trim(raw.substr(0, raw.find('#')));
+            if (line.empty() || line[0] == ';')
                 continue;
             if (line[0] == '[')
             {
                 if (line.back() != ']' || line.size() < 3)
                     throw ConfigError(path + ":" + std::to_string(lineNo) + ": malformed section header '" + line + "'");
                 section = trim(line.substr(1, line.size() - 2));
-                if (std::find(cfg.sections_.begin(), cfg.sections_.end(), section) != cfg.sections_.end())
-                    throw ConfigError(path + ":" + std::to_string(lineNo) + ": section [" + section + "] given twice");
-                cfg.sections_.push_back(section);
+                for (const auto &[name, where] : cfg.sections_)
+                    if (name == section)
+                        throw ConfigError(path + ":" + std::to_string(lineNo) + ": section [" + section +
+                                          "] given twice (first on line " + std::to_string(where) + ")");
+                cfg.sections_.emplace_back(section, lineNo);
                 continue;
             }
             const auto eq = line.find('=');
@@ -69,7 +77,8 @@ namespace kinosteer::harness
             IniEntry e{section, trim(line.substr(0, eq)), trim(line.substr(eq + 1)), lineNo};
             if (e.key.empty())
                 throw ConfigError(path + ":" + std::to_string(lineNo) + ": empty key");
-            if (const IniEntry *prev = cfg.find(section, e.key))
+            // [planner] lines repeat by design (each `name=` is one more instance, OMPL.app's rule).
+            if (const IniEntry *prev = section == kRepeatableSection ? nullptr : cfg.find(section, e.key))
                 throw ConfigError(path + ":" + std::to_string(lineNo) + ": key '" + e.key + "' already given on line " +
                                   std::to_string(prev->line));
             cfg.entries_.push_back(e);
@@ -95,7 +104,30 @@ namespace kinosteer::harness
 
     bool IniConfig::hasSection(const std::string &section) const
     {
-        return std::find(sections_.begin(), sections_.end(), section) != sections_.end();
+        for (const auto &s : sections_)
+            if (s.first == section)
+                return true;
+        return false;
+    }
+
+    void IniConfig::rejectSectionsOtherThan(const std::vector<std::string> &known) const
+    {
+        for (const auto &[name, line] : sections_)
+        {
+            if (std::find(known.begin(), known.end(), name) != known.end())
+                continue;
+            std::string msg = path_ + ":" + std::to_string(line) + ": unknown section [" + name + "]";
+            std::string lower = name;
+            std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+            if (std::find(known.begin(), known.end(), lower) != known.end())
+                msg += " (section names are lower case: [" + lower + "])";
+            else if (auto s = nearest(name, known))
+                msg += " (did you mean [" + *s + "]?)";
+            std::string list;
+            for (const auto &k : known)
+                list += (list.empty() ? "" : ", ") + ("[" + k + "]");
+            throw ConfigError(msg + "; the sections are " + list);
+        }
     }
 
     std::vector<const IniEntry *> IniConfig::section(const std::string &section) const

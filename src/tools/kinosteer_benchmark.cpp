@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -24,11 +25,15 @@ namespace
     const char *kUsage =
         "usage: kinosteer_benchmark CONFIG.cfg [--output DIR] [--resource-path DIRS] [--plugin-path DIRS]\n"
         "                           [--run-count N] [--time-limit S] [--seed N] [--shard K/N] [--jobs J] [--quiet] [--check]\n"
+        "                           [--strict]\n"
         "       kinosteer_benchmark --list-systems | --list-keys SYSTEM | --list-planners [--plugin-path DIRS]\n"
         "Runs every [planner] of CONFIG in the sampled and analytical connection modes and writes\n"
         "DIR/<name>.log (OMPL benchmark log), DIR/<name>.paths (the world and best paths, for\n"
         "kinosteer_report), DIR/report.html and DIR/summary.json.\n"
-        "--check validates the config completely (keys, system, planners, world, start, goal) and runs nothing.\n";
+        "--check validates the config completely (keys, system, planners, world, start, goal) and runs nothing.\n"
+        "--strict makes a planner name OMPL.app does not know an error (it is skipped with a warning otherwise).\n"
+        "[benchmark] output is relative to the config's folder (as in OMPL.app); --output to the working directory.\n"
+        "[benchmark] save_paths = all | shortest writes DIR/<name>_<planner>_<run>.path (OMPL's printAsMatrix).\n";
 
     [[noreturn]] void usage(const std::string &msg)
     {
@@ -72,15 +77,27 @@ namespace
         return 0;
     }
 
-    /// --list-planners: the [planner] names and the variants each runs as.
+    /// --list-planners: the [planner] names, the variants each runs as, and what each needs.
     int listPlanners()
     {
+        const auto &omplApp = omplAppPlanners();
         for (const auto &name : knownPlanners())
         {
             std::cout << name;
+            if (std::find(omplApp.begin(), omplApp.end(), name) == omplApp.end())
+                std::cout << " (not in OMPL.app)";
             for (ConnectionMode m : {ConnectionMode::Sampled, ConnectionMode::Analytical})
                 for (const auto &v : plannerVariants(name, m))
-                    std::cout << "\t" << v.label << (v.needsSymmetry ? " (symmetric systems only)" : "");
+                {
+                    std::string needs;
+                    if (v.needs.symmetric)
+                        needs += ", symmetric distance";
+                    if (v.needs.metric)
+                        needs += ", triangle inequality";
+                    if (v.needs.informed)
+                        needs += ", informed sampling";
+                    std::cout << "\t" << v.label << (needs.empty() ? "" : " (needs" + needs.substr(1) + ")");
+                }
             std::cout << "\n";
         }
         return 0;
@@ -126,6 +143,8 @@ int main(int argc, char **argv)
             listPlannersWanted = true;
         else if (a == "--check")
             opt.checkOnly = true;
+        else if (a == "--strict")
+            opt.strict = true;
         else if (a == "--quiet")
         {
             opt.quiet = true;
@@ -178,7 +197,16 @@ int main(int argc, char **argv)
         const IniConfig cfg = IniConfig::load(config);
         const std::string name = cfg.string("problem", "name", "kinosteer");
         if (output.empty())
-            output = cfg.string("benchmark", "output", name + "-results");
+        {
+            // OMPL.app's rule: [benchmark] output is a folder relative to the config's folder.
+            const std::string fromConfig = cfg.string("benchmark", "output", "");
+            if (fromConfig.empty())
+                output = name + "-results";
+            else if (fromConfig[0] == '/')
+                output = fromConfig;
+            else
+                output = (std::filesystem::path(cfg.directory()) / fromConfig).lexically_normal().string();
+        }
         BenchmarkResult result = runBenchmark(cfg, opt);
         for (const auto &w : result.warnings)
             std::cerr << "kinosteer_benchmark: warning: " << w << "\n";
@@ -201,6 +229,15 @@ int main(int argc, char **argv)
         const std::string drawing = drawingPathFor(log);
         writeDrawingFile(drawing, DrawingSidecar{result.drawing, result.paths, result.warnings});
         const std::string report = writeReport(output, cfg, result);
+        for (const SavedPath &p : result.savedPaths)
+        {
+            std::string planner = p.planner;
+            std::replace(planner.begin(), planner.end(), '/', '_');
+            writeFileAtomically(output + "/" + name + suffix + "_" + planner + "_" + std::to_string(p.run) + ".path",
+                                p.matrix);
+        }
+        if (!result.savedPaths.empty())
+            std::cout << "paths:   " << result.savedPaths.size() << " in " << output << "\n";
         std::cout << "log:     " << log << "\ndrawing: " << drawing << "\nreport:  " << report
                   << "\nsummary: " << output << "/summary.json\n";
         if (result.plannerTime > 0.0)

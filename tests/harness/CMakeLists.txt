@@ -1,4 +1,5 @@
 kinosteer_add_test(harness_IniConfig_test SOURCES IniConfig_test.cpp)
+kinosteer_add_test(harness_PlannerConfig_test SOURCES PlannerConfig_test.cpp)
 kinosteer_add_test(harness_BenchmarkLog_test SOURCES BenchmarkLog_test.cpp)
 kinosteer_add_test(harness_PluginLoader_test SOURCES PluginLoader_test.cpp)
 add_dependencies(harness_PluginLoader_test kinosteer_system_dubins kinosteer_system_reeds_shepp)
@@ -9,15 +10,27 @@ function(kinosteer_harness_case name from to rc regex)
   add_test(NAME harness_bad_${name}
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DBASE=${_tiny}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_${name} "-DFROM=${from}" "-DTO=${to}" -DEXPECT_RC=${rc}
-      "-DEXPECT_STDERR=${regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_harness_case.cmake)
+      "-DEXPECT_STDERR=${regex}" "-DEXTRA=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_harness_case.cmake)
   set_tests_properties(harness_bad_${name} PROPERTIES LABELS harness ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 endfunction()
 if(TARGET kinosteer_benchmark)
   kinosteer_harness_case(unknown_key "goal_tolerance" "goal_tolerence" 1 "case.cfg:14: unknown key 'goal_tolerence' in \\[problem\\] \\(did you mean 'goal_tolerance'\\?\\)")
   kinosteer_harness_case(malformed_number "start.x = -5" "start.x = -5x" 1 "case.cfg.*start.x")
   kinosteer_harness_case(unknown_system "system = dubins" "system = hovercraft" 1 "case.cfg:4: no plugin for system 'hovercraft'")
-  kinosteer_harness_case(unknown_planner "kpiece =" "kpeice =" 1 "case.cfg:28: unknown planner 'kpeice' \\(did you mean 'kpiece'\\?\\)")
-  kinosteer_harness_case(bad_planner_param "rrt.range = 3" "rrt.rnage = 3" 1 "planner rrt has no parameter 'rnage'")
+  kinosteer_harness_case(unknown_planner_strict "kpiece =" "kpeice =" 1 "case.cfg:28: unknown planner 'kpeice' \\(the nearest known planner is 'kpiece'\\)" --strict)
+  kinosteer_harness_case(unknown_planner_skipped "kpiece =" "kpeice =" 0 "warning: .*case.cfg:28: unknown planner 'kpeice' \\(the nearest known planner is 'kpiece'\\): skipped" --check)
+  kinosteer_harness_case(bad_planner_param "rrt.range = 3" "rrt.rnage = 3" 1 "case.cfg:27: planner rrt has no parameter 'rnage' \\(did you mean 'range'\\?\\)")
+  kinosteer_harness_case(bad_planner_value "rrt.range = 3" "rrt.range = abc" 1 "case.cfg:27: planner rrt: bad value 'abc' for range")
+  kinosteer_harness_case(wrongly_cased_section "[benchmark]" "[Benchmark]" 1 "case.cfg:20: unknown section \\[Benchmark\\] \\(section names are lower case: \\[benchmark\\]\\)")
+  kinosteer_harness_case(two_thresholds "goal_tolerance = 0.1" "goal_tolerance = 0.1\nthreshold = 0.2" 1 "case.cfg:14: goal_tolerance and threshold \\(line 15\\) are the same setting")
+  kinosteer_harness_case(unknown_objective "goal_tolerance = 0.1" "goal_tolerance = 0.1\nobjective = shortness" 1 "case.cfg:15: objective = shortness is not one of length, max_min_clearance, mechanical_work")
+  kinosteer_harness_case(unknown_sampler "goal_tolerance = 0.1" "goal_tolerance = 0.1\nsampler = clever" 1 "case.cfg:15: sampler = clever is not one of uniform, gaussian")
+  kinosteer_harness_case(bad_fraction "goal_tolerance = 0.1" "goal_tolerance = 0.1\nlongest_valid_segment_fraction = 2" 1 "case.cfg:15: longest_valid_segment_fraction = 2 is not a valid value")
+  kinosteer_harness_case(unknown_planner_setting "rrt.range = 3" "rrt.range = 3\nproblem.longest_valid_segmnt_fraction = 0.1" 1 "case.cfg:28: unknown planner setting 'problem.longest_valid_segmnt_fraction' \\(did you mean 'problem.longest_valid_segment_fraction'\\?\\)")
+  kinosteer_harness_case(bad_statespace "system = dubins" "statespace = dubbins" 1 "case.cfg:4: statespace = dubbins is not one of dubins, dubinssymmetric, reedsshepp .*did you mean 'dubins'")
+  kinosteer_harness_case(statespace_contradicts "system = dubins" "system = dubins\nstatespace = reedsshepp" 1 "case.cfg:4: system = dubins contradicts statespace = reedsshepp")
+  kinosteer_harness_case(bad_save_paths "seed = 3" "seed = 3\nsave_paths = some" 1 "case.cfg:[0-9]+: save_paths = some: use none, all, or shortest")
+  kinosteer_harness_case(se3_problem "start.x = -5" "start.x = -5\nstart.z = 0" 1 "case.cfg:9: start.z: SE\\(3\\) problems are not supported")
   kinosteer_harness_case(start_in_collision "start.x = -5" "start.x = 0" 1 "case.cfg:8: the start .* is in collision")
   kinosteer_harness_case(goal_out_of_bounds "goal.x = 5" "goal.x = 50" 1 "case.cfg:11: the goal .* is in collision or outside the volume")
   kinosteer_harness_case(missing_mesh "world.primitives = box 0 -3 1 6; box 0 5 1 2" "world = no_such_world.dae" 1 "no_such_world.dae")
@@ -78,6 +91,14 @@ if(TARGET kinosteer_benchmark AND TARGET kinosteer_report)
   set_tests_properties(harness_report_end_to_end PROPERTIES LABELS harness TIMEOUT 600
     ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 
+  # OMPL.app's config semantics end to end, and the log properties OMPL's Benchmark records.
+  add_test(NAME harness_omplapp_semantics
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark>
+      -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/data/omplapp_semantics.cfg -DTINY=${_tiny}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/semantics/case -P ${CMAKE_CURRENT_SOURCE_DIR}/omplapp_semantics.cmake)
+  set_tests_properties(harness_omplapp_semantics PROPERTIES LABELS harness TIMEOUT 600
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR};KINOSTEER_RESOURCE_PATH=${KINOSTEER_SHARED_DATA}/omplapp")
+
   # The double integrator planned by the harness: both modes run, analytical ones solve.
   add_test(NAME harness_double_integrator
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark>
@@ -94,4 +115,18 @@ if(TARGET kinosteer_benchmark AND NOT KINOSTEER_SANITIZE)
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/memory_limit -P ${CMAKE_CURRENT_SOURCE_DIR}/memory_limit.cmake)
   set_tests_properties(harness_memory_limit_recorded PROPERTIES LABELS harness
     ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+endif()
+
+# The planner matrix: every planner name × every system, short runs of an easy problem: each
+# variant solves, or is refused with its reason; no run crashes (but the documented OMPL
+# defects, which must abort as documented).
+find_package(Python3 COMPONENTS Interpreter)
+if(TARGET kinosteer_benchmark AND Python3_Interpreter_FOUND)
+  foreach(_system se2 dubins reeds_shepp unicycle_sinusoid lqr_double_integrator)
+    add_test(NAME harness_planner_matrix_${_system}
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/planner_matrix.py $<TARGET_FILE:kinosteer_benchmark>
+        ${_system} ${CMAKE_CURRENT_BINARY_DIR}/matrix)
+    set_tests_properties(harness_planner_matrix_${_system} PROPERTIES LABELS "harness;matrix" TIMEOUT 900
+      ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+  endforeach()
 endif()

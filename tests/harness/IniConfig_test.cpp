@@ -64,7 +64,7 @@ TEST(IniConfig, ErrorsNameFileAndLine)
     EXPECT_EQ(errorOf([] { IniConfig::parse("[problem\n", "d.cfg"); }), "d.cfg:1: malformed section header '[problem'");
     EXPECT_EQ(errorOf([] { IniConfig::parse("[p]\na=1\n# c\na = 2\n", "e.cfg"); }),
               "e.cfg:4: key 'a' already given on line 2");
-    EXPECT_EQ(errorOf([] { IniConfig::parse("[p]\n[p]\n", "f.cfg"); }), "f.cfg:2: section [p] given twice");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[p]\n[p]\n", "f.cfg"); }), "f.cfg:2: section [p] given twice (first on line 1)");
     EXPECT_EQ(errorOf([] { IniConfig::parse("[benchmark]\n", "g.cfg").requireNumber("benchmark", "time_limit"); }),
               "g.cfg: missing key 'time_limit' in [benchmark]");
     EXPECT_EQ(errorOf([] { IniConfig::parse("[b]\nrun_count = 2.5\n", "h.cfg").integer("b", "run_count", 1); }),
@@ -95,4 +95,38 @@ TEST(IniConfig, CommentsBlanksAndBooleans)
     EXPECT_TRUE(cfg.boolean("benchmark", "absent", true));
     EXPECT_EQ(errorOf([] { IniConfig::parse("[b]\nx = maybe\n", "b.cfg").boolean("b", "x", false); }),
               "b.cfg:2: key 'x': 'maybe' is not true/false");
+}
+
+TEST(IniConfig, FollowsBoostProgramOptionsRules)
+{
+    // '#' starts a comment anywhere on a line; spaces around keys and values are dropped.
+    const IniConfig cfg = IniConfig::parse("[problem]\nstart.x = 1.5 # metres\n  name=a#b\n", "c.cfg");
+    EXPECT_DOUBLE_EQ(cfg.requireNumber("problem", "start.x"), 1.5);
+    EXPECT_EQ(cfg.requireString("problem", "name"), "a");
+    // A UTF-8 byte order mark is not part of the first line.
+    EXPECT_EQ(IniConfig::parse("\xEF\xBB\xBF[problem]\nname = m\n", "bom.cfg").requireString("problem", "name"), "m");
+    // A NUL byte cuts nothing short silently.
+    EXPECT_EQ(errorOf([] { IniConfig::parse(std::string("[b]\nx = 0.1\0zz\n", 16), "n.cfg"); }),
+              "n.cfg:2: the line holds a NUL byte");
+}
+
+TEST(IniConfig, PlannerLinesRepeatOtherKeysDoNot)
+{
+    const IniConfig cfg = IniConfig::parse("[planner]\nrrt=\nrrt.range = 1\nrrt=\nrrt.range = 2\n", "p.cfg");
+    ASSERT_EQ(cfg.section("planner").size(), 4u);
+    EXPECT_EQ(cfg.section("planner")[3]->value, "2");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[benchmark]\nrun_count = 1\nrun_count = 2\n", "r.cfg"); }),
+              "r.cfg:3: key 'run_count' already given on line 2");
+}
+
+TEST(IniConfig, UnknownOrWronglyCasedSectionsAreErrors)
+{
+    const std::vector<std::string> known = {"problem", "benchmark", "planner"};
+    EXPECT_EQ(errorOf([&] { IniConfig::parse("[problem]\n[Benchmark]\n", "s.cfg").rejectSectionsOtherThan(known); }),
+              "s.cfg:2: unknown section [Benchmark] (section names are lower case: [benchmark]); the sections are "
+              "[problem], [benchmark], [planner]");
+    EXPECT_EQ(errorOf([&] { IniConfig::parse("[planer]\n", "t.cfg").rejectSectionsOtherThan(known); }),
+              "t.cfg:1: unknown section [planer] (did you mean [planner]?); the sections are [problem], [benchmark], "
+              "[planner]");
+    EXPECT_EQ(errorOf([&] { IniConfig::parse("[problem]\n[planner]\n", "u.cfg").rejectSectionsOtherThan(known); }), "");
 }

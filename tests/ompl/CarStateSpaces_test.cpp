@@ -113,7 +113,12 @@ TEST(CarStateSpaces, FlagsSayWhatHolds)
     auto s = makeSpace<ReedsSheppStateSpace>(1.0);
     s->setup();
     EXPECT_TRUE(s->hasDefaultProjection());
-    EXPECT_GT(s->getType(), ob::STATE_SPACE_TYPE_COUNT);
+    // The type-id rule (SE2SteeringStateSpace.h): SE(2) where every connection costs at least
+    // the Euclidean distance (OMPL's informed ellipse is then admissible), else Kinosteer's own.
+    EXPECT_EQ(s->getType(), ob::STATE_SPACE_SE2);
+    EXPECT_EQ(makeSpace<DubinsStateSpace>(1.0)->getType(), ob::STATE_SPACE_SE2);
+    EXPECT_GT(std::make_shared<ReedsSheppStateSpace>(1.0, ReedsSheppCost{0.5, 0.0})->getType(),
+              ob::STATE_SPACE_TYPE_COUNT);
 }
 
 TEST(CarStateSpaces, DropInForOmplClasses)

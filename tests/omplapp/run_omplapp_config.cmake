@@ -2,6 +2,15 @@
 # ompl_benchmark_statistics on its log.
 file(REMOVE_RECURSE "${WORK}")
 get_filename_component(_name "${CONFIG}" NAME_WE)
+if(DEFINED PROBLEM_LINES AND NOT PROBLEM_LINES STREQUAL "")
+  # The config with lines added to [problem] (its meshes are then found on the resource path).
+  file(READ "${CONFIG}" _text)
+  string(REPLACE "@@" "\n" _lines "${PROBLEM_LINES}")
+  string(REPLACE "[benchmark]" "${_lines}\n[benchmark]" _text "${_text}")
+  file(MAKE_DIRECTORY "${WORK}")
+  set(CONFIG "${WORK}/../${_name}_${PROBLEM_TAG}.cfg")
+  file(WRITE "${CONFIG}" "${_text}")
+endif()
 execute_process(COMMAND "${BENCH}" "${CONFIG}" --output "${WORK}" --run-count 1 --time-limit 1.5 --jobs 2 --quiet
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)

@@ -44,6 +44,14 @@ namespace kinosteer::collision
     ///         a value that is not a finite number, or invalid bounds.
     PlanarProblem parsePlanarProblem(const std::string &text, const std::string &source = "<config>");
 
+    /// The problem of already parsed [problem] keys (a config reader that knows the lines of
+    /// its keys checks their numbers first, so that its messages can name them).
+    /// @param configPath the config file (its folder resolves meshes), or "".
+    /// @param source names the keys in messages.
+    /// @throws std::invalid_argument as parsePlanarProblem.
+    PlanarProblem planarProblemFromKeys(std::map<std::string, std::string> keys, const std::string &configPath,
+                                        const std::string &source);
+
     /// Reads and parses a config file.
     /// @throws ResourceNotFoundError naming the path if it cannot be read; see parsePlanarProblem.
     PlanarProblem readPlanarProblem(const std::string &path);

@@ -28,6 +28,7 @@ namespace kinosteer::harness
         bool progress{false};      ///< progress bar on stderr
         bool quiet{false};
         bool checkOnly{false};     ///< validate everything, run nothing (result.jobs tells what would run)
+        bool strict{false};        ///< an unknown planner name is an error (else skipped with a warning, as OMPL.app)
     };
 
     /// One run's drawing data, for the report (workspace poses along the path).
@@ -49,11 +50,22 @@ namespace kinosteer::harness
         std::array<double, 3> start{}, goal{};
     };
 
+    /// A solution path as OMPL.app's `save_paths` writes it: the interpolated path printed by
+    /// OMPL's printAsMatrix (one state per line; control paths also give the control and its
+    /// duration).
+    struct SavedPath
+    {
+        std::string planner;  ///< the variant's log label
+        unsigned int run{0};
+        std::string matrix;
+    };
+
     struct BenchmarkResult
     {
         Experiment experiment;
         ProblemDrawing drawing;
         std::vector<RunPath> paths;  ///< the best solved path of each planner (for the report)
+        std::vector<SavedPath> savedPaths;  ///< [benchmark] save_paths: every solved run's, or each planner's best
         std::vector<std::string> warnings;
         /// Σ of the planners' solve() times, Σ of the wall times of the same runs (child
         /// process start to its result read), and Σ of the time spent in getPlannerData()

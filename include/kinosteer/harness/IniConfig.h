@@ -1,9 +1,12 @@
 #pragma once
 /// @file IniConfig.h
-/// The ini format of OMPL.app's `ompl_benchmark` configs: `[section]` headers and
-/// `key = value` lines (`#` and `;` start comments). Every entry remembers its file and
-/// line, so every error can name them; every key must be consumed or is reported unknown,
-/// with the nearest valid key suggested.
+/// The ini format of OMPL.app's `ompl_benchmark` configs, with Boost.Program_options'
+/// rules: `[section]` headers and `key = value` lines, spaces around both ignored, `#`
+/// starts a comment anywhere on a line (and a line starting with `;` is a comment). A key
+/// appears once per section, except in `[planner]`, where lines repeat (each `name=` line is
+/// one more planner instance). Every entry remembers its file and line, so every error can
+/// name them; every key must be consumed or is reported unknown, with the nearest valid key
+/// suggested. A UTF-8 byte order mark is skipped; a NUL byte is an error.
 
 #include <map>
 #include <optional>
@@ -29,13 +32,17 @@ namespace kinosteer::harness
         int line{0};
     };
 
+    /// The section whose keys may repeat: OMPL.app's `[planner]`.
+    inline constexpr const char *kRepeatableSection = "planner";
+
     /// A parsed config file.
     class IniConfig
     {
     public:
         /// Reads and parses @p path.
         /// @throws ConfigError if the file cannot be read or a line is malformed (a line that
-        ///         is neither a section, a comment nor key = value; a key given twice).
+        ///         is neither a section, a comment nor key = value; a key given twice
+        ///         outside [planner]; a section given twice).
         static IniConfig load(const std::string &path);
         /// Parses @p text as if read from @p path (for configs embedded in tests).
         static IniConfig parse(const std::string &text, const std::string &path);
@@ -49,6 +56,10 @@ namespace kinosteer::harness
         /// All entries of a section, in file order.
         std::vector<const IniEntry *> section(const std::string &section) const;
         bool hasSection(const std::string &section) const;
+        /// @throws ConfigError "FILE:LINE: unknown section [X]" for the first section not in
+        ///         @p known (names are case-sensitive, as in OMPL.app, so `[Benchmark]` is
+        ///         unknown and the message says so).
+        void rejectSectionsOtherThan(const std::vector<std::string> &known) const;
 
         /// The value of section.key; records the key as used.
         /// @throws ConfigError naming the file and the missing key.
@@ -74,7 +85,7 @@ namespace kinosteer::harness
         std::string path_;
         std::vector<IniEntry> entries_;
         mutable std::map<std::pair<std::string, std::string>, bool> used_;
-        std::vector<std::string> sections_;
+        std::vector<std::pair<std::string, int>> sections_;  ///< name, line of the header
     };
 
     /// Levenshtein distance, for "did you mean" suggestions.

@@ -1,0 +1,96 @@
+#include "kinosteer/harness/PlannerConfig.h"
+
+#include "kinosteer/harness/Planners.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace kinosteer::harness
+{
+    namespace
+    {
+        std::string lower(std::string s)
+        {
+            std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+            return s;
+        }
+    }  // namespace
+
+    PlannerSection readPlannerSection(const IniConfig &config, const std::vector<std::string> &known, bool strict)
+    {
+        PlannerSection out;
+        std::vector<Setting> pending;  // problem.KEY lines before any instance
+        std::size_t last = 0;          // 1 + index of the instance the latest line addressed
+        auto lastOf = [&](const std::string &planner) -> std::size_t {
+            for (std::size_t i = out.instances.size(); i-- > 0;)
+                if (out.instances[i].planner == planner)
+                    return i + 1;
+            return 0;
+        };
+        auto create = [&](const std::string &planner, const std::string &where) {
+            out.instances.push_back(PlannerInstance{planner, "", where, {}, std::move(pending)});
+            pending.clear();
+            return out.instances.size();
+        };
+        for (const IniEntry *e : config.section("planner"))
+        {
+            config.use("planner", e->key);
+            const std::string key = lower(e->key);
+            const std::string where = config.where(*e);
+            const auto dot = key.find('.');
+            const std::string head = key.substr(0, dot);
+            const std::string rest = dot == std::string::npos ? "" : key.substr(dot + 1);
+            if (head == "problem" && dot != std::string::npos)
+            {
+                if (rest.empty())
+                    throw ConfigError(where + ": 'problem.' names no [problem] key");
+                Setting s{rest, e->value, where};
+                if (rest == "objective")
+                    out.objectives.push_back(s);
+                else if (last == 0)
+                    pending.push_back(s);
+                else
+                    out.instances[last - 1].context.push_back(s);
+                continue;
+            }
+            if (std::find(known.begin(), known.end(), head) == known.end())
+            {
+                std::string msg = where + ": unknown planner '" + head + "' (the nearest known planner is '" +
+                                  nearestPlanner(head) + "')";
+                if (strict)
+                    throw ConfigError(msg);
+                out.warnings.push_back(msg + ": skipped, as ompl_benchmark skips it");
+                continue;
+            }
+            if (dot == std::string::npos)
+            {
+                last = create(head, where);
+                continue;
+            }
+            if (rest.empty())
+                throw ConfigError(where + ": '" + e->key + "' names no parameter of " + head);
+            last = lastOf(head);
+            if (last == 0)
+                last = create(head, where);
+            PlannerInstance &p = out.instances[last - 1];
+            if (!pending.empty())
+            {
+                // OMPL.app replaces the instance's overrides by the pending ones here.
+                p.context = std::move(pending);
+                pending.clear();
+            }
+            if (rest == "name")
+            {
+                if (e->value.empty())
+                    throw ConfigError(where + ": " + head + ".name needs a name");
+                p.name = e->value;
+            }
+            else
+                p.params.push_back(Setting{rest, e->value, where});
+        }
+        if (!pending.empty())
+            out.warnings.push_back(pending.front().where + ": problem." + pending.front().key +
+                                   " comes after the last planner and applies to none");
+        return out;
+    }
+}  // namespace kinosteer::harness

@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""The planner matrix: every planner name kinosteer_benchmark offers (--list-planners) on one
+system, in short runs of an easy problem. Every variant of every planner either runs and solves,
+or is refused with a reason; no run crashes, except the runs of planners whose crash the
+harness documents as an OMPL 1.5.2 defect (each such crash must be a SIGABRT).
+
+  planner_matrix.py BENCH SYSTEM WORKDIR
+"""
+import json
+import os
+import re
+import sqlite3
+import subprocess
+import sys
+
+bench, system, work = sys.argv[1:4]
+THRESHOLD_CAR, THRESHOLD_UNICYCLE, THRESHOLD_DI = [float(x) for x in os.environ.get("KINOSTEER_MATRIX_THRESHOLDS", "1.5 3 1").split()]
+os.makedirs(work, exist_ok=True)
+
+# System keys and an easy problem for each: 2 m straight ahead through open space, a small box
+# off the path so that the collision checks do something.
+# The goal threshold is in the units of each system's distance (metres of path for the cars,
+# seconds for the unicycle, the LQR cost for the double integrator).
+extra, threshold = {
+    "se2": ("", 0.5),
+    "dubins": ("turningradius = 1\n", THRESHOLD_CAR),
+    "reeds_shepp": ("turningradius = 1\n", THRESHOLD_CAR),
+    "unicycle_sinusoid": ("v_max = 1\nomega_max = 1\n", THRESHOLD_UNICYCLE),
+    "lqr_double_integrator": ("a_max = 1\nv_max = 1.5\n", THRESHOLD_DI),
+}[system]
+listing = subprocess.run([bench, "--list-planners"], check=True, capture_output=True, text=True).stdout
+names, variants = [], {}
+for line in listing.strip().splitlines():
+    fields = line.split("\t")
+    name = fields[0].split(" ")[0]
+    names.append(name)
+    variants[name] = [re.sub(r" \(needs .*\)$", "", f) for f in fields[1:]]
+assert len(names) == 37, "expected 37 planner names, got %d:\n%s" % (len(names), listing)
+
+cfg = os.path.join(work, "matrix_%s.cfg" % system)
+with open(cfg, "w") as f:
+    f.write("[problem]\nname = matrix_%s\nsystem = %s\n%s" % (system, system, extra))
+    f.write("world.primitives = box 0 4 1 1\nrobot.footprint = box 0.6 0.4 0.2\n")
+    f.write("start.x = -1\nstart.y = 0\nstart.theta = 0\ngoal.x = 1\ngoal.y = 0\ngoal.theta = 0\n")
+    f.write("threshold = %g\nvolume.min.x = -6\nvolume.min.y = -6\nvolume.max.x = 6\nvolume.max.y = 6\n" % threshold)
+    f.write("[benchmark]\ntime_limit = 2\nrun_count = 1\nseed = 7\nsimplify = 1\n[planner]\n")
+    for n in names:
+        f.write("%s =\n" % n)
+    # FMT* and BFMT* plan on a fixed batch: a smaller one fits the short runs.
+    f.write("fmt.num_samples = 300\nbfmt.num_samples = 300\n")
+
+out = os.path.join(work, "out_%s" % system)
+run = subprocess.run([bench, cfg, "--output", out, "--quiet", "--jobs", "2"], capture_output=True, text=True)
+if run.returncode != 0:
+    sys.exit("kinosteer_benchmark failed (%d):\n%s\n%s" % (run.returncode, run.stdout, run.stderr))
+log = os.path.join(out, "matrix_%s.log" % system)
+db = os.path.join(work, "matrix_%s.db" % system)
+if os.path.exists(db):
+    os.remove(db)
+subprocess.run(["/usr/bin/ompl_benchmark_statistics", log, "-d", db], check=True, capture_output=True)
+con = sqlite3.connect(db)
+rows = con.execute("select p.name, r.solved, r.crashed from runs r join plannerConfigs p on r.plannerid = p.id").fetchall()
+ran = {name: (solved, crashed) for name, solved, crashed in rows}
+stderr = run.stderr
+summary = json.load(open(os.path.join(out, "summary.json")))
+defects = [w for w in summary["warnings"] if "known defect" in w]
+
+failures = []
+for n in names:
+    for label in variants[n]:
+        if label in ran:
+            solved, crashed = ran[label]
+            if crashed:
+                documented = any(label in w for w in defects)
+                aborted = re.search(re.escape(label) + r" run 0 died of signal Aborted", stderr)
+                if not (documented and aborted):
+                    failures.append("%s crashed:\n%s" % (label, stderr))
+            elif not solved:
+                failures.append("%s did not solve the easy problem in 2 s" % label)
+        elif re.search(r"refused " + re.escape(label) + r": \S.*", stderr):
+            pass
+        elif label.startswith("control_") and re.search(r"skipped the control planners .*" + re.escape(label), stderr):
+            pass
+        else:
+            failures.append("%s neither ran nor was refused with a reason" % label)
+if failures:
+    sys.exit("planner matrix on %s:\n  " % system + "\n  ".join(failures))
+print("planner matrix on %s: %d variants ran and solved, the others refused with a reason" % (system, len(ran)))
