@@ -76,6 +76,16 @@ namespace kinosteer::collision
             if (isRegularFile(candidate))
                 return requireReadable(candidate, name);
         }
+        // OMPL.app's configs name meshes inside its resource tree ("2D/Maze_planar_env.dae"
+        // from OMPLAPP_RESOURCE_DIR); a search directory that holds the meshes themselves
+        // serves them by file name.
+        if (p.has_parent_path())
+            for (const auto &d : dirs)
+            {
+                const fs::path candidate = fs::path(d) / p.filename();
+                if (isRegularFile(candidate))
+                    return requireReadable(candidate, name);
+            }
         std::string tried;
         for (const auto &d : dirs)
             tried += (tried.empty() ? "" : ", ") + ("'" + d + "'");

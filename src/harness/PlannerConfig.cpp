@@ -21,6 +21,7 @@ namespace kinosteer::harness
         PlannerSection out;
         std::vector<Setting> pending;  // problem.KEY lines before any instance
         std::size_t last = 0;          // 1 + index of the instance the latest line addressed
+        std::vector<std::pair<std::string, std::vector<std::string>>> unknown;  // name → message, more lines
         auto lastOf = [&](const std::string &planner) -> std::size_t {
             for (std::size_t i = out.instances.size(); i-- > 0;)
                 if (out.instances[i].planner == planner)
@@ -59,7 +60,12 @@ namespace kinosteer::harness
                                   nearestPlanner(head) + "')";
                 if (strict)
                     throw ConfigError(msg);
-                out.warnings.push_back(msg + ": skipped, as ompl_benchmark skips it");
+                // One warning a name, however many lines name it.
+                auto it = std::find_if(unknown.begin(), unknown.end(), [&](const auto &u) { return u.first == head; });
+                if (it == unknown.end())
+                    unknown.emplace_back(head, std::vector<std::string>{msg});
+                else
+                    it->second.push_back(std::to_string(e->line));
                 continue;
             }
             if (dot == std::string::npos)
@@ -87,6 +93,18 @@ namespace kinosteer::harness
             }
             else
                 p.params.push_back(Setting{rest, e->value, where});
+        }
+        for (const auto &[name, lines] : unknown)
+        {
+            std::string w = lines.front() + ": skipped, as ompl_benchmark skips it";
+            if (lines.size() > 1)
+            {
+                w += " (also on line";
+                for (std::size_t i = 1; i < lines.size(); ++i)
+                    w += (i == 1 ? " " : ", ") + lines[i];
+                w += ")";
+            }
+            out.warnings.push_back(w);
         }
         if (!pending.empty())
             out.warnings.push_back(pending.front().where + ": problem." + pending.front().key +

@@ -173,6 +173,11 @@ TEST(Resources, SearchOrderAndMessages)
     else
         unsetenv(ResourceResolver::kEnvironmentVariable);
     EXPECT_THROW(r.resolve(""), std::invalid_argument);
+    // OMPL.app's names inside its resource tree ("2D/…") are served by file name from a folder
+    // that holds the files themselves, after the name as given.
+    EXPECT_EQ(r.resolve("2D/cluttered.world"), dataDir() + "/cluttered.world");
+    EXPECT_TRUE(contains(messageOf<ResourceNotFoundError>([&] { r.resolve("2D/missing_robot.dae"); }),
+                         "2D/missing_robot.dae"));
 }
 
 TEST(Meshes, MissingUnreadableAndEmptyMeshesNameThePath)

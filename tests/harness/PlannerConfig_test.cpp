@@ -76,11 +76,11 @@ TEST(PlannerConfig, RenamesCaseAndPendingOverrides)
 
 TEST(PlannerConfig, UnknownNamesAreSkippedOrStrictErrors)
 {
-    const PlannerSection s = read("aps =\nrrt =\nkpeice.range = 3\n");
+    const PlannerSection s = read("aps =\nrrt =\nkpeice.range = 3\naps.name = APS4\naps.num_planners = 4\n");
     ASSERT_EQ(s.instances.size(), 1u);
     ASSERT_EQ(s.warnings.size(), 2u);
     EXPECT_EQ(s.warnings[0], "p.cfg:2: unknown planner 'aps' (the nearest known planner is 'anytimepathshortening'): "
-                             "skipped, as ompl_benchmark skips it");
+                             "skipped, as ompl_benchmark skips it (also on line 5, 6)");
     EXPECT_EQ(s.warnings[1], "p.cfg:4: unknown planner 'kpeice' (the nearest known planner is 'kpiece'): skipped, "
                              "as ompl_benchmark skips it");
     try

@@ -22,7 +22,9 @@ namespace kinosteer::collision
     ///
     /// resolve(name): an absolute @p name is used as is; a relative one is tried against, in
     /// order, the base directory (the config file's folder), each extra directory, and each
-    /// entry of KINOSTEER_RESOURCE_PATH (read at resolve() time; empty entries are skipped).
+    /// entry of KINOSTEER_RESOURCE_PATH (read at resolve() time; empty entries are skipped);
+    /// a relative name with folders (OMPL.app's "2D/Maze_planar_env.dae", relative to its
+    /// resource tree) that none of them holds is then tried by its file name alone in each.
     /// Thread-safe for concurrent const use.
     class ResourceResolver
     {
