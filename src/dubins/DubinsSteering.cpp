@@ -36,16 +36,25 @@ namespace kinosteer
         /// ~1e-15·|B|², so 1e-12 admits it for |B| up to ~30ρ; beyond, touching is exact.
         constexpr double kTangentSlack = 1e-12;
 
-        /// The slack for a goal (x, y, φ): kTangentSlack, scaled down with the problem when it
-        /// is smaller than ρ. Admitting circles 1e-12·ρ² from touching admits a zero-length
+        /// The size of a goal (x, y, φ), |x| + |y| + |φ| in units of ρ, capped at 1. The tangent
+        /// slack is kTangentSlack times it (the arc and tiny-straight snaps too, down to
+        /// kSnapFloor), so the slacks shrink with problems smaller than ρ. Admitting circles 1e-12·ρ² from touching admits a zero-length
         /// tangent that misses the goal by ~1e-12·ρ; on a problem of 3.4e-8 m at ρ = 25 that is
         /// 3e-5 of the problem, and that "path" is shorter than any path that reaches the goal
         /// (by ~√(miss·ρ)). Scaled, the miss is at most ~1e-12 of the problem's own size, while
         /// the rounding of |B|² (a few ulp of terms of the problem's size there) stays far below.
-        inline double tangentSlack(double x, double y, double phi)
+        inline double problemScale(double x, double y, double phi)
         {
-            return kTangentSlack * std::min(1.0, std::fabs(x) + std::fabs(y) + std::fabs(phi));
+            return std::min(1.0, std::fabs(x) + std::fabs(y) + std::fabs(phi));
         }
+
+        /// The inner tangent's length √u² for u² ≥ −slack, 0 for |u²| ≤ slack: circles that
+        /// touch to within the slack touch. The root amplifies rounding: u² is known to ~1e-15
+        /// (a state on a path, 2ρ from the origin, is ~4e-16 off it), so a contact comes out
+        /// as u ~ 3e-8, which turns both arcs by −u/2 and makes a last arc of a few 1e-9 a
+        /// full loop (seen: d(m, b) from a state m on an LRL loop of a near pair). With u = 0
+        /// the word's length changes by O(u³) and its end by ~u²/4 ≤ slack/4.
+        inline double innerStraight(double u2, double slack) { return u2 <= slack ? 0.0 : std::sqrt(u2); }
 
         /// Arcs within a snap angle of a full turn are taken as empty. The Dubins distance
         /// is discontinuous: a goal a rounding error "behind" the end of a short straight
@@ -55,11 +64,15 @@ namespace kinosteer
         /// - snapping the last arc by ε turns the end heading by ε: ε ≤ kArcSnap;
         /// - snapping the first arc of a CSC word by ε moves the end by u·ε·ρ:
         ///   ε ≤ kArcSnap / max(1, u); for CCC words (arcs of radius ρ, chord ≤ 4ρ), ε ≤ kArcSnap / 4.
-        /// Both together move the end by at most 8·10⁻¹⁰·ρ.
+        /// Both together move the end by at most 8·10⁻¹⁰·ρ. Scaled by the problem's size
+        /// (Snaps): 4e-10 rad is no rounding on a 1e-10·ρ problem but its whole heading
+        /// change, and an LSL "reached" a goal 1.9e-10 m behind the start (ρ = 1) by missing it
+        /// by 3.8e-10 m, where every path that reaches it is a loop (issue 17's regime).
         constexpr double kArcSnap = 4e-10;
 
         /// A straight part shorter than this (normalized) has no reliable direction: its
-        /// circles coincide, and the word is taken as a single arc (end moved ≤ 2π·1e-11·ρ).
+        /// circles coincide, and the word is taken as a single arc (end moved ≤ 2π·1e-11·ρ;
+        /// scaled by the problem's size as kArcSnap).
         constexpr double kTinyStraight = 1e-11;
 
         /// A snapped word is not a path to the goal: it ends up to ~(1 + u)·ε·ρ away, and near
@@ -69,6 +82,27 @@ namespace kinosteer
         /// were kSnapPenalty·ε longer: an exact word within that margin is preferred, while a
         /// snap that saves a full loop (2π) still wins. Its reported length is unchanged.
         constexpr double kSnapPenalty = 8.0;
+
+        /// The arc and tiny-straight snaps scale with the problem down to this size (in ρ), and
+        /// no further. Inputs are often built in the world frame: a goal put on the start's
+        /// turning circle 10ρ from the origin is off it by ~2e-15·ρ (the rounding of its
+        /// coordinates), whatever the problem's size, and Dubins turns that into a full loop
+        /// unless the snap covers it: kTinyStraight·1e-3 = 1e-14 does (seen without the floor:
+        /// a 1.3e-4·ρ arc on the turning circle split into an arc and a loop). The smallest
+        /// problems then keep snaps of 1e-14·ρ and 4e-13 rad, far below the 1e-10 m and
+        /// 1e-10 rad pairs that the old 1e-11·ρ and 4e-10 rad faked paths for.
+        constexpr double kSnapFloor = 1e-3;
+
+        /// The tangent slack, arc snap and tiny-straight threshold of one goal.
+        struct Snaps
+        {
+            double tangent, arc, tinyStraight;
+            explicit Snaps(double scale)
+              : tangent(kTangentSlack * scale), arc(kArcSnap * std::max(kSnapFloor, scale)),
+                tinyStraight(kTinyStraight * std::max(kSnapFloor, scale))
+            {
+            }
+        };
 
         /// wrapTwoPi(a, snap), adding to @p snapped the amount (2π − r, times @p weight) by
         /// which a result r within @p snap of 2π was set to 0.
@@ -179,7 +213,8 @@ namespace kinosteer
         inline void evaluateAll(double x, double y, double phi, double sphi, double omc, Sink &sink)
         {
             const double absPhi = std::max(0.0, std::fabs(wrapPi(phi)) - kBoundMargin);
-            const double slack = tangentSlack(x, y, phi);
+            const Snaps sn(problemScale(x, y, phi));
+            const double slack = sn.tangent;
             CscWord w[4];
             std::size_t n = 0;
             // Left/right circle centre vectors: A (LSL), A' (RSR, mirrored goal (x, −y, −φ)).
@@ -197,14 +232,14 @@ namespace kinosteer
                 const double u2 = bx * bx + wl * (wl - 4.0);
                 if (u2 >= -slack)
                 {
-                    const double u = std::sqrt(std::max(0.0, u2));
+                    const double u = innerStraight(u2, slack);
                     w[n++] = CscWord{DubinsWord::LSR, u + absPhi, u, bx * u - 2.0 * by, by * u + 2.0 * bx, phi, true};
                 }
                 const double rbx = x - sphi, rwl = -y + omc, rby = rwl - 2.0;
                 const double ru2 = rbx * rbx + rwl * (rwl - 4.0);
                 if (ru2 >= -slack)
                 {
-                    const double u = std::sqrt(std::max(0.0, ru2));
+                    const double u = innerStraight(ru2, slack);
                     w[n++] =
                         CscWord{DubinsWord::RSL, u + absPhi, u, rbx * u - 2.0 * rby, rby * u + 2.0 * rbx, -phi, true};
                 }
@@ -221,11 +256,11 @@ namespace kinosteer
                 if (!sink.worth(c.lowerBound))
                     continue;  // later words have larger bounds, but the sink may collect all
                 double t, snapped = 0.0;
-                if (!c.inner && c.u < kTinyStraight)
+                if (!c.inner && c.u < sn.tinyStraight)
                     t = 0.0;  // coincident circles: the word is one arc
                 else
-                    t = snapArc(fastAtan2(c.cy, c.cx), kArcSnap / std::max(1.0, c.u), std::max(1.0, c.u), snapped);
-                const double v = snapArc(c.inner ? t - c.phi : c.phi - t, kArcSnap, 1.0, snapped);
+                    t = snapArc(fastAtan2(c.cy, c.cx), sn.arc / std::max(1.0, c.u), std::max(1.0, c.u), snapped);
+                const double v = snapArc(c.inner ? t - c.phi : c.phi - t, sn.arc, 1.0, snapped);
                 sink.add(c.word, t, c.u, v, snapped);
             }
             // CCC: a middle circle touching both end circles; its arc p = π + 2δ ≥ π,
@@ -245,9 +280,9 @@ namespace kinosteer
                     continue;
                 const double re = cx * 0.5 * d - cy * h, im = cy * 0.5 * d + cx * h;
                 double snapped = 0.0;
-                const double t = snapArc(fastAtan2(re, -im), 0.25 * kArcSnap, 4.0, snapped);
+                const double t = snapArc(fastAtan2(re, -im), 0.25 * sn.arc, 4.0, snapped);
                 const double ph = k == 0 ? phi : -phi;
-                const double v = snapArc(ph - t + p, kArcSnap, 1.0, snapped);
+                const double v = snapArc(ph - t + p, sn.arc, 1.0, snapped);
                 sink.add(k == 0 ? DubinsWord::LRL : DubinsWord::RLR, t, p, v, snapped);
             }
         }
@@ -261,15 +296,16 @@ namespace kinosteer
             /// (cx, cy) and φ only if it wins (finishOuter).
             bool deferred = false;
             double cx = 0, cy = 0, phi = 0;
+            double scale = 1.0;  ///< problemScale of the goal, for finishOuter's snaps
         };
 
         /// The arcs of an outer-tangent word, exactly as evaluateAll computes them.
-        inline void finishOuter(double cx, double cy, double u, double ph, double &t, double &v)
+        inline void finishOuter(double cx, double cy, double u, double ph, const Snaps &sn, double &t, double &v)
         {
             double snapped = 0.0;
-            t = u < kTinyStraight ? 0.0
-                                  : snapArc(fastAtan2(cy, cx), kArcSnap / std::max(1.0, u), std::max(1.0, u), snapped);
-            v = snapArc(ph - t, kArcSnap, 1.0, snapped);
+            t = u < sn.tinyStraight ? 0.0
+                                    : snapArc(fastAtan2(cy, cx), sn.arc / std::max(1.0, u), std::max(1.0, u), snapped);
+            v = snapArc(ph - t, sn.arc, 1.0, snapped);
         }
 
         /// The shortest word: the same words, bounds, snapping and snap penalty as
@@ -283,7 +319,9 @@ namespace kinosteer
         {
             double best = std::numeric_limits<double>::infinity();
             double rank = best;  // best + the snap penalty of its word (see BestSink)
-            const double slack = tangentSlack(x, y, phi);
+            const double scale = problemScale(x, y, phi);
+            const Snaps sn(scale);
+            const double slack = sn.tangent;
             const auto consider = [&](double l, double r, DubinsWord w, double t, double u, double v) {
                 if (r < rank)
                 {
@@ -319,15 +357,16 @@ namespace kinosteer
                             win->cx = cx;
                             win->cy = cy;
                             win->phi = ph;
+                            win->scale = scale;
                         }
                     }
                     return;
                 }
                 double snapped = 0.0;
-                const double t = u < kTinyStraight
+                const double t = u < sn.tinyStraight
                                      ? 0.0
-                                     : snapArc(fastAtan2(cy, cx), kArcSnap / std::max(1.0, u), std::max(1.0, u), snapped);
-                const double v = snapArc(ph - t, kArcSnap, 1.0, snapped);
+                                     : snapArc(fastAtan2(cy, cx), sn.arc / std::max(1.0, u), std::max(1.0, u), snapped);
+                const double v = snapArc(ph - t, sn.arc, 1.0, snapped);
                 const double len = t + u + v;
                 consider(len, len + kSnapPenalty * snapped, w, t, u, v);
             };
@@ -339,14 +378,14 @@ namespace kinosteer
                 const double u2 = bx * bx + wl * (wl - 4.0);
                 if (!(u2 >= -slack))
                     return;
-                const double u = std::sqrt(std::max(0.0, u2));
+                const double u = innerStraight(u2, slack);
                 if (!(u + absPhi < rank))
                     return;
                 const double by = wl - 2.0;
                 double snapped = 0.0;
-                const double t = snapArc(fastAtan2(by * u + 2.0 * bx, bx * u - 2.0 * by), kArcSnap / std::max(1.0, u),
+                const double t = snapArc(fastAtan2(by * u + 2.0 * bx, bx * u - 2.0 * by), sn.arc / std::max(1.0, u),
                                          std::max(1.0, u), snapped);
-                const double v = snapArc(t - ph, kArcSnap, 1.0, snapped);
+                const double v = snapArc(t - ph, sn.arc, 1.0, snapped);
                 const double len = t + u + v;
                 consider(len, len + kSnapPenalty * snapped, w, t, u, v);
             };
@@ -364,8 +403,8 @@ namespace kinosteer
                         return;
                     const double re = cx * 0.5 * d - cy * h, im = cy * 0.5 * d + cx * h;
                     double snapped = 0.0;
-                    const double t = snapArc(fastAtan2(re, -im), 0.25 * kArcSnap, 4.0, snapped);
-                    const double v = snapArc(ph - t + p, kArcSnap, 1.0, snapped);
+                    const double t = snapArc(fastAtan2(re, -im), 0.25 * sn.arc, 4.0, snapped);
+                    const double v = snapArc(ph - t + p, sn.arc, 1.0, snapped);
                     const double len = t + p + v;
                     consider(len, len + kSnapPenalty * snapped, w, t, p, v);
                 };
@@ -374,7 +413,7 @@ namespace kinosteer
             }
             if constexpr (kTrack)
                 if (win->deferred)
-                    finishOuter(win->cx, win->cy, win->u, win->phi, win->t, win->v);
+                    finishOuter(win->cx, win->cy, win->u, win->phi, Snaps(win->scale), win->t, win->v);
             return best;
         }
 

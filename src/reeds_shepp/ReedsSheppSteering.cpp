@@ -27,11 +27,17 @@ namespace kinosteer
         /// Squared-norm slack (ρ² units) for circle-contact tests: |B|² − 4 is computed
         /// without cancellation, so only its last-bit rounding is admitted. A larger slack
         /// admits circles that nearly touch, whose zero-length tangent misses the goal by
-        /// ~slack but is shorter than any real path by up to ~√slack (near pairs).
+        /// ~slack but is shorter than any real path by up to ~√slack (near pairs). 8.2 and
+        /// 8.11 scale it by problemScale: on a 2.4e-7·ρ goal, |B|² − 4 = −8e-19 (circles
+        /// 2e-19 apart, no rounding) passed 1e-15 and L+R+ undercut L+R+L− by 1.2e-9·ρ.
         constexpr double kContactSlack = 1e-15;
 
         /// Below this normalized length a straight's direction is rounding noise (see the
-        /// Dubins solver); the LSL word is then taken as a single arc.
+        /// Dubins solver); the LSL word is then taken as a single arc, which misses the goal
+        /// by about that length. Scaled by problemScale (issue 17): fixed at 1e-11, it took a
+        /// goal 4.4e-12·ρ off the circle of a 1.5e-6·ρ problem as on it, and the one-arc R−
+        /// of 5.47e-6 m (ρ = 3.7) missed it by 2.1e-11 m while every path that reaches it is
+        /// 3× longer (R+L+R−L− of 1.64e-5 m), so d(a, m) + d(m, b) < d(a, b).
         constexpr double kTinyStraight = 1e-11;
 
         struct Candidate
@@ -285,6 +291,17 @@ namespace kinosteer
             return bx * bx + w * (w - 4.0);
         }
 
+        /// The size of a goal, |x| + |y| + |φ| in units of ρ, capped at 1. The snap of 8.1 and
+        /// the contact slack of 8.2 and 8.11 are this times kTinyStraight and kContactSlack:
+        /// the rounding they admit is relative to the numbers of the problem, and fixed
+        /// slacks of 1e-11·ρ and 1e-15·ρ² admitted, on problems of 1e-9·ρ, goals that are off
+        /// the circle by far more than rounding (issue 17; see kTinyStraight).
+        template <class T>
+        inline T problemScale(const Goal<T> &g)
+        {
+            return std::min(T(1), std::fabs(g.x) + std::fabs(g.y) + std::fabs(g.phi));
+        }
+
         /// Heading terms of the lower bounds, for one image heading φ'.
         template <class T>
         struct HeadingTerms
@@ -341,6 +358,8 @@ namespace kinosteer
             PairArcs<T> *arcs;  ///< the middle arcs of the CCC / CCCC formula being evaluated
             int pair;           ///< this image's index in them: 0 as is and time-flip, 1 reflect and both
             const HeadingTerms<T> *h;
+            T tinyStraight;     ///< kTinyStraight · problemScale (8.1)
+            T contactSlack;     ///< kContactSlack · problemScale (8.2, 8.11)
         };
 
         /// The shared quantities of the four images of one goal ([0]: as is and time-flip;
@@ -353,8 +372,11 @@ namespace kinosteer
             /// Set by evaluateAll before the CCC and CCCC formulas (see PairArcs).
             PairArcs<T> *arcs = nullptr;
             const HeadingTerms<T> *h;      // [0] for φ, [1] for −φ (the same for every goal)
+            /// The snap and slack of 8.1, 8.2, 8.11 for this goal's size (the same in every image).
+            T tinyStraight, contactSlack;
 
-            Shared(const Goal<T> &g, const HeadingTerms<T> *heading) : h(heading)
+            Shared(const Goal<T> &g, const HeadingTerms<T> *heading)
+              : h(heading), tinyStraight(kTinyStraight * problemScale(g)), contactSlack(kContactSlack * problemScale(g))
             {
                 for (int k = 0; k < 2; ++k)
                 {
@@ -464,7 +486,7 @@ namespace kinosteer
             if (!sink.worth(u + im.h->lslTurn))
                 return false;
             // Coincident circles: the straight has no direction; the word is one arc.
-            if (u < kTinyStraight)
+            if (u < im.tinyStraight)
             {
                 out[0] = 0.0, out[1] = u, out[2] = wrapPiT(g.phi);
                 return out[2] >= -Z;
@@ -502,7 +524,7 @@ namespace kinosteer
         {
             const Goal<T> &g = im.g;
             const T u2 = im.b4;
-            if (u2 < -kContactSlack)
+            if (u2 < -im.contactSlack)
                 return false;
             const T u = im.ub;
             // t − v ≡ φ: t + v ≥ |wrapPi φ|.
@@ -593,15 +615,20 @@ namespace kinosteer
         [[gnu::always_inline]] inline bool lpRupLumRm(const Image<T> &im, const Sink &sink, T *out)
         {
             // ρ = (2 + |B|)/4 ≤ 1 needs |B| ≤ 2 (the slack leaves the rounding-level
-            // boundary cases to the test on ρ below).
+            // boundary cases to the test on 1 − ρ below).
             if (im.bb2 > 4.0 + 1e-9)
                 return false;
             const Goal<T> &g = im.g;
             const T xi = g.x + g.s, eta = g.y + g.m - 2.0;
-            const T rho = 0.25 * (2.0 + im.rb);
-            if (rho > 1.0)
+            // 1 − ρ = (2 − |B|)/4 = −(|B|² − 4)/(4(|B| + 2)), from the cancellation-free
+            // |B|² − 4 (bNormSqMinus4): |B|² summed directly is known to ~4e-16 only, and
+            // ρ = (2 + √|B|²)/4 then came out as 1 for near goals with |B| = 2 − 5e-19, so
+            // u = acos ρ = 0 where it is 4.9e-10, and the "path" L+R− missed its goal and
+            // undercut the real L+R+L−R− (of a 5.3e-10·ρ problem) by 60 %.
+            const T omr = -im.b4 / (4.0 * (im.rb + 2.0));
+            if (omr < 0.0)
                 return false;
-            const T cu = rho, su = std::sqrt(std::max(T(0), (1.0 - rho) * (1.0 + rho)));
+            const T cu = 1.0 - omr, su = std::sqrt(omr * (2.0 - omr));
             PairArcs<T> &arcs = *im.arcs;
             if (!arcs.set[im.pair])
             {
@@ -758,7 +785,7 @@ namespace kinosteer
         [[gnu::always_inline]] inline bool lpRmSLmRp(const Image<T> &im, const Sink &sink, T *out)
         {
             const T r2 = im.b4;  // ρ² − 4
-            if (r2 < -kContactSlack)
+            if (r2 < -im.contactSlack)
                 return false;
             const T u = 4.0 - im.ub;
             // Heading: t − v ≡ φ, so |t| + |v| ≥ |wrapPi φ|.
@@ -794,16 +821,16 @@ namespace kinosteer
         {
             T out[5];
             // as is
-            if (F(Image<T>{{g.x, g.y, g.phi, g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.arcs, 0, &sh.h[0]}, sink, out))
+            if (F(Image<T>{{g.x, g.y, g.phi, g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.arcs, 0, &sh.h[0], sh.tinyStraight, sh.contactSlack}, sink, out))
                 emit(sink, types, out, n, family, false, false, backwards);
             // time-flip
-            if (F(Image<T>{{-g.x, g.y, -g.phi, -g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.arcs, 0, &sh.h[1]}, sink, out))
+            if (F(Image<T>{{-g.x, g.y, -g.phi, -g.s, g.m}, sh.a2[0], sh.b4[0], sh.bb2[0], sh.ua[0], sh.ra[0], sh.ub[0], sh.rb[0], sh.arcs, 0, &sh.h[1], sh.tinyStraight, sh.contactSlack}, sink, out))
                 emit(sink, types, out, n, family, true, false, backwards);
             // reflect
-            if (F(Image<T>{{g.x, -g.y, -g.phi, -g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.arcs, 1, &sh.h[1]}, sink, out))
+            if (F(Image<T>{{g.x, -g.y, -g.phi, -g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.arcs, 1, &sh.h[1], sh.tinyStraight, sh.contactSlack}, sink, out))
                 emit(sink, types, out, n, family, false, true, backwards);
             // both
-            if (F(Image<T>{{-g.x, -g.y, g.phi, g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.arcs, 1, &sh.h[0]}, sink, out))
+            if (F(Image<T>{{-g.x, -g.y, g.phi, g.s, g.m}, sh.a2[1], sh.b4[1], sh.bb2[1], sh.ua[1], sh.ra[1], sh.ub[1], sh.rb[1], sh.arcs, 1, &sh.h[0], sh.tinyStraight, sh.contactSlack}, sink, out))
                 emit(sink, types, out, n, family, true, true, backwards);
         }
 

@@ -5,6 +5,7 @@
 
 #include <ompl/util/Console.h>
 
+#include <array>
 #include <limits>
 #include <map>
 #include <random>
@@ -139,6 +140,171 @@ TEST(DubinsSteering, StructuredHardCases)
                 return;
         }
         report(("structured rho=" + std::to_string(rho)).c_str(), st);
+    }
+}
+
+namespace
+{
+    // Issue 17: the radii of the other car tests (steering, fast selection, OMPL spaces).
+    constexpr double kNanoRadii[] = {1.0, 0.5, 3.7, 25.0, 0.1, 0.3, 0.35, 0.8, 1.3, 1.5, 2.5, 3.0, 4.0, 40.0};
+    // A returned path ends within this share of the problem's own size |x| + |y| + ρ|φ| (in
+    // the start's frame) of the goal. The snaps now scale with the problem (its size in ρ,
+    // capped at 1): an arc snapped by ≤ 4e-10 of it at each end and the tiny-straight snap
+    // (≤ 2π·1e-11 of it) move the end by < 1e-9 of the problem. Before, they were 4e-10 rad
+    // and 1e-11·ρ whatever the size: an LSL of 9.4e-12 m "reached" a goal 1.9e-10 m behind
+    // the start (ρ = 1) by missing it by 3.8e-10 m, twice the problem.
+    constexpr double kOwnReach = 1e-9;
+    // Plus the rounding of driving the path itself: 1e-14 of its length (a 2πρ loop ends
+    // ~1e-15·ρ off, however small the problem).
+    constexpr double kLengthRound = 1e-14;
+    // Plus the snaps' floor (kSnapFloor in DubinsSteering.cpp): below 1e-3·ρ they stop
+    // shrinking with the problem, at 1e-14·ρ for a tiny straight (end moved ≤ 2π·1e-14·ρ)
+    // and 4e-13 rad for an arc, so inputs built 10ρ from the origin (rounding ~2e-15·ρ) keep
+    // their snaps: 5e-13·ρ.
+    constexpr double kPrecisionFloor = 5e-13;
+
+    double ownSize(const Pose2 &goal, double rho)
+    {
+        return std::fabs(goal.x) + std::fabs(goal.y) + rho * std::fabs(goal.theta);
+    }
+
+    struct NanoStats
+    {
+        std::size_t pairs = 0, loops = 0, openSplits = 0;
+        double worstSplit = 0.0, worstOwnEnd = 0.0;
+    };
+
+    /// One near pair: distance() = solve() = the brute force candidates()[0], the path ends
+    /// at the goal (world frame at 1e-9 of the scale, start frame at kOwnReach of the
+    /// problem), and d(a, m) + d(m, b) = d(a, b) at 1e-9 of the scale for m at a quarter, half
+    /// and three quarters of the path, in the start's frame (see checkPair), every sub-path
+    /// ending at its own goal.
+    void checkNanoPair(const DubinsSteering &dub, const PosePair &p, NanoStats &st, std::array<DubinsPath, 6> &all)
+    {
+        const double rho = dub.turningRadius();
+        const double tol = kRel * test::scale(p, rho);
+        const auto where = [&] {
+            return p.kind + " rho=" + std::to_string(rho) + " " + toString(p.from) + " -> " + toString(p.to);
+        };
+        const double d = dub.distance(p.from, p.to);
+        ASSERT_TRUE(std::isfinite(d)) << where();
+        const std::size_t n = dub.candidates(p.from, p.to, all);
+        ASSERT_GE(n, 1u) << where();
+        ASSERT_NEAR(d, all[0].length(), tol) << "brute force " << toString(all[0].word) << ": " << where();
+        const DubinsPath path = dub.solve(p.from, p.to);
+        ASSERT_NEAR(path.length(), d, 1e-14 * test::scale(p, rho)) << where();
+        ASSERT_LE(test::poseError(endPose(p.from, path.path), p.to, rho), tol) << where() << " " << toString(path.word);
+        if (d > kPi * rho)
+            ++st.loops;
+
+        const Pose2 origin{0.0, 0.0, 0.0};
+        const Pose2 goal = toLocalFrame(p.from, p.to);
+        // The end error over what it may be (kOwnReach): ≤ 1 passes.
+        const auto ownEnd = [&](const Pose2 &s, const Pose2 &g, const DubinsPath &q) {
+            const double limit =
+                kOwnReach * ownSize(toLocalFrame(s, g), rho) + kLengthRound * q.length() + kPrecisionFloor * rho;
+            const double e = test::poseError(endPose(s, q.path), g, rho) / limit;
+            st.worstOwnEnd = std::max(st.worstOwnEnd, e);
+            return e;
+        };
+        const DubinsPath local = dub.solve(origin, goal);
+        ASSERT_LE(ownEnd(origin, goal, local), 1.0) << where() << " " << toString(local.word);
+        for (double f : {0.25, 0.5, 0.75})
+        {
+            const Pose2 mid = dub.sample(origin, local, f);
+            const DubinsPath first = dub.solve(origin, mid), second = dub.solve(mid, goal);
+            ASSERT_LE(ownEnd(origin, mid, first), 1.0) << "f=" << f << " first part " << toString(first.word) << " " << where();
+            ASSERT_LE(ownEnd(mid, goal, second), 1.0) << "f=" << f << " second part " << toString(second.word) << " " << where();
+            const double split = dub.distance(origin, mid) + dub.distance(mid, goal);
+            if (p.kind == "nano-path")
+            {
+                // Not asserted (open): goals at the end of a forward path of unit-radius arcs
+                // 1e-10 … 1e-6 long, built up to 1e3 m from the origin, carry ~1e-13 m of
+                // rounding, above the snaps' floor (1e-14·ρ, 4e-13 rad); at ρ = 1, where those
+                // arcs are the car's own, 21 of the 1333 default ones still split into an arc
+                // and a loop (none at the other radii). Counted and printed.
+                if (std::fabs(split - local.length()) > tol)
+                    ++st.openSplits;
+                continue;
+            }
+            st.worstSplit = std::max(st.worstSplit, std::fabs(split - local.length()) / tol);
+            ASSERT_NEAR(split, local.length(), tol) << "f=" << f << " " << toString(local.word) << " = "
+                                                    << toString(first.word) << " + " << toString(second.word) << " " << where();
+        }
+        ++st.pairs;
+    }
+}  // namespace
+
+TEST(DubinsSteering, NanometrePairsFarFromTheOrigin)
+{
+    // Issue 17 (the same regime as ReedsSheppSteering.NanometrePairsFarFromTheOrigin): poses
+    // 1e-10 … 1e-6 m (and rad) apart at coordinates up to 1e3 m, every radius of the other
+    // tests. 4000 pairs per radius (5.6e4 in all; 1.1e7 with KINOSTEER_TEST_SCALE=200).
+    std::mt19937_64 rng(test::seed(1717));
+    std::array<DubinsPath, 6> all;
+    for (double rho : kNanoRadii)
+    {
+        const DubinsSteering dub(rho);
+        NanoStats st;
+        for (const auto &p : test::nanoPairs(rng, test::scaled(4000)))
+        {
+            checkNanoPair(dub, p, st, all);
+            if (HasFatalFailure())
+                return;
+        }
+        std::cout << "[ nano     ] rho=" << rho << ": " << st.pairs << " pairs (" << st.loops
+                  << " need a loop), worst split error " << st.worstSplit << " of the tolerance, worst end "
+                  << st.worstOwnEnd << " of its bound; nano-path splits off (not asserted): " << st.openSplits << "\n";
+    }
+}
+
+TEST(DubinsSteering, NanometrePairsWhereSnapsFakedAPath)
+{
+    // Found with the regime of issue 17 before the snaps scaled with the problem: Dubins took
+    // goals behind the start (or turned the wrong way) by less than 4e-10 rad or 1e-11·ρ as
+    // reached by an LSL of the pair's size, missing them by up to twice the problem, while
+    // every path that reaches them is a loop; from a state on such a "path" the rest needed
+    // the loop, so d(a, m) + d(m, b) exceeded d(a, b) by 2πρ. Each pair, swapped, and
+    // rescaled about its start at every radius (offset·ρ'/ρ), and the Reeds–Shepp pair of
+    // issue 17.
+    struct Case
+    {
+        double rho;
+        Pose2 a, b;
+    };
+    const Case cases[] = {
+        {1.0, {-8.0753330229372953, 552.84826361403884, -2.8305820161387687},
+         {-8.0753330227644575, 552.84826361410421, -2.830582016324322}},
+        {4.0, {612.45657322239902, -384.55863784284247, 2.9215712906519213},
+         {612.45657322178624, -384.55863784270639, 2.9215712908142297}},
+        {3.7, {-10.477274292842965, -28.309231108725573, -0.59329491888008934},
+         {-10.477274297959523, -28.309231105294771, -0.5932949122221074}},
+    };
+    std::array<DubinsPath, 6> all;
+    for (const Case &c : cases)
+    {
+        const Pose2 offset = toLocalFrame(c.a, c.b);
+        {
+            const DubinsSteering dub(c.rho);
+            // In the world frame the end is known to the rounding of ~500 m (1e-13 m): the
+            // path ends within kReach of the scale (the snapped LSL missed by 3.8e-10 m).
+            const DubinsPath p = dub.solve(c.a, c.b);
+            EXPECT_LE(test::poseError(endPose(c.a, p.path), c.b, c.rho), kReach * test::scale(PosePair{c.a, c.b, ""}, c.rho))
+                << toString(c.a) << " -> " << toString(c.b) << " " << toString(p.word);
+        }
+        for (double rho : kNanoRadii)
+        {
+            const DubinsSteering dub(rho);
+            const double k = rho / c.rho;
+            const Pose2 goal = test::fromLocal(c.a, Pose2{offset.x * k, offset.y * k, offset.theta * k});
+            NanoStats st;
+            for (const PosePair &p : {PosePair{c.a, goal, "snap"}, PosePair{goal, c.a, "snap swapped"}})
+            {
+                checkNanoPair(dub, p, st, all);
+                if (HasFatalFailure())
+                    return;
+            }
+        }
     }
 }
 

@@ -7,6 +7,7 @@
 
 #include <ompl/util/Console.h>
 
+#include <array>
 #include <limits>
 #include <map>
 #include <random>
@@ -228,6 +229,176 @@ TEST(ReedsSheppSteering, NearPairWhereDubinsMissedTheGoal)
         }
         report("near-dubins rho=" + std::to_string(rho), st);
         EXPECT_EQ(st.dubinsOffProblemScale, 0u) << "the long run's pair: Dubins reaches the goal now";
+    }
+}
+
+namespace
+{
+    // Issue 17: the radii of the other car tests (steering, fast selection, OMPL spaces).
+    constexpr double kNanoRadii[] = {1.0, 0.5, 3.7, 25.0, 0.1, 0.3, 0.35, 0.8, 1.3, 1.5, 2.5, 3.0, 4.0, 40.0};
+    // A returned path ends within this share of the problem's own size |x| + |y| + ρ|φ| (in
+    // the start's frame) of the goal. The 1e-9·(ρ + ‖Δp‖) end check says nothing on a
+    // 1e-8 m problem; this one does: the tiny-straight snap of 8.1 (now ≤ 1e-11 of the
+    // problem) and the contact slack of 8.2 (≤ 1e-15 of it) stay far inside, while the
+    // R− "path" of the issue missed its goal by 2.1e-11 m on a 5.5e-6 m problem (3.8e-6).
+    constexpr double kOwnReach = 1e-9;
+    // Plus the rounding of driving the path itself: 1e-14 of its length (a 2πρ loop ends
+    // ~1e-15·ρ off, however small the problem).
+    constexpr double kLengthRound = 1e-14;
+    // Plus the working precision of the solver on numbers of order ρ (circle centres 2ρ
+    // apart): 1e-18·ρ, ten long-double ulps (Reeds–Shepp solves problems below 1e-3·ρ in
+    // long double; seen: an L−R+L+R− of ~1e-6·ρ arcs ended 2e-19·ρ off a 1.4e-10·ρ goal).
+    constexpr double kPrecisionFloor = 1e-18;
+
+    struct NanoStats
+    {
+        std::size_t pairs = 0, splits = 0;
+        double worstSplit = 0.0, worstOwnEnd = 0.0;
+        std::map<std::string, std::size_t> words;
+    };
+
+    /// The start-frame problem of a pair and its own size (see kOwnReach).
+    double ownSize(const Pose2 &goal, double rho)
+    {
+        return std::fabs(goal.x) + std::fabs(goal.y) + rho * std::fabs(goal.theta);
+    }
+
+    /// One near pair: distance() = solve() = the brute force candidates()[0] (plain and
+    /// weighted), the path ends at the goal (world frame at 1e-9 of the scale, start frame at
+    /// kOwnReach of the problem), and d(a, m) + d(m, b) = d(a, b) at 1e-9 of the scale for
+    /// m at a quarter, half and three quarters of the path, in the start's frame (see
+    /// checkPair), with every sub-path ending at its own goal too.
+    void checkNanoPair(const ReedsSheppSteering &rs, const ReedsSheppSteering &weighted, const PosePair &p, bool withWeighted,
+                       NanoStats &st, std::array<ReedsSheppPath, kReedsSheppMaxCandidates> &all)
+    {
+        const double rho = rs.turningRadius();
+        const double tol = kRel * test::scale(p, rho);
+        const auto where = [&] {
+            return p.kind + " rho=" + std::to_string(rho) + " " + toString(p.from) + " -> " + toString(p.to);
+        };
+        const double d = rs.distance(p.from, p.to);
+        ASSERT_TRUE(std::isfinite(d)) << where();
+        const std::size_t n = rs.candidates(p.from, p.to, all);
+        ASSERT_GE(n, 1u) << where();
+        ASSERT_NEAR(d, all[0].cost, tol) << "brute force " << all[0].path.word() << ": " << where();
+        const ReedsSheppPath path = rs.solve(p.from, p.to);
+        ASSERT_NEAR(path.cost, d, 1e-14 * test::scale(p, rho)) << where();
+        ASSERT_LE(test::poseError(endPose(p.from, path.path), p.to, rho), tol) << where() << " " << path.path.word();
+        if (withWeighted)
+        {
+            weighted.candidates(p.from, p.to, all);
+            ASSERT_NEAR(weighted.distance(p.from, p.to), all[0].cost, tol) << "weighted " << where();
+            const ReedsSheppPath w = weighted.solve(p.from, p.to);
+            ASSERT_LE(test::poseError(endPose(p.from, w.path), p.to, rho), tol) << "weighted " << where();
+        }
+
+        const Pose2 origin{0.0, 0.0, 0.0};
+        const Pose2 goal = toLocalFrame(p.from, p.to);
+        // The end error over what it may be (kOwnReach): ≤ 1 passes.
+        const auto ownEnd = [&](const Pose2 &s, const Pose2 &g, const ReedsSheppPath &q) {
+            const double limit =
+                kOwnReach * ownSize(toLocalFrame(s, g), rho) + kLengthRound * q.length() + kPrecisionFloor * rho;
+            const double e = test::poseError(endPose(s, q.path), g, rho) / limit;
+            st.worstOwnEnd = std::max(st.worstOwnEnd, e);
+            return e;
+        };
+        const ReedsSheppPath local = rs.solve(origin, goal);
+        ++st.words[local.path.word()];
+        ASSERT_LE(ownEnd(origin, goal, local), 1.0) << where() << " " << local.path.word();
+        for (double f : {0.25, 0.5, 0.75})
+        {
+            const Pose2 mid = rs.sample(origin, local, f);
+            const ReedsSheppPath first = rs.solve(origin, mid), second = rs.solve(mid, goal);
+            ASSERT_LE(ownEnd(origin, mid, first), 1.0) << "f=" << f << " first half " << first.path.word() << " " << where();
+            ASSERT_LE(ownEnd(mid, goal, second), 1.0) << "f=" << f << " second half " << second.path.word() << " " << where();
+            const double split = rs.distance(origin, mid) + rs.distance(mid, goal);
+            st.worstSplit = std::max(st.worstSplit, std::fabs(split - local.length()) / tol);
+            ++st.splits;
+            ASSERT_NEAR(split, local.length(), tol) << "f=" << f << " " << local.path.word() << " = " << first.path.word()
+                                                    << " + " << second.path.word() << " " << where();
+        }
+        ++st.pairs;
+    }
+}  // namespace
+
+TEST(ReedsSheppSteering, NanometrePairsFarFromTheOrigin)
+{
+    // Issue 17: poses 1e-10 … 1e-6 m (and rad) apart at coordinates up to 1e3 m, every radius
+    // of the other tests. 4000 pairs per radius (5.6e4 in all; 1.1e7 with
+    // KINOSTEER_TEST_SCALE=200), every eighth also with a weighted cost.
+    std::mt19937_64 rng(test::seed(17));
+    std::array<ReedsSheppPath, kReedsSheppMaxCandidates> all;
+    for (double rho : kNanoRadii)
+    {
+        const ReedsSheppSteering rs(rho);
+        const ReedsSheppSteering weighted(rho, ReedsSheppCost{2.5, 0.7 * rho});
+        NanoStats st;
+        std::size_t k = 0;
+        for (const auto &p : test::nanoPairs(rng, test::scaled(4000)))
+        {
+            checkNanoPair(rs, weighted, p, ++k % 8 == 0, st, all);
+            if (HasFatalFailure())
+                return;
+        }
+        std::cout << "[ nano     ] rho=" << rho << ": " << st.pairs << " pairs, " << st.splits
+                  << " splits, worst split error " << st.worstSplit << " of the tolerance, worst end "
+                  << st.worstOwnEnd << " of its bound; words:";
+        for (const auto &[w, c] : st.words)
+            std::cout << " " << w << "=" << c;
+        std::cout << "\n";
+    }
+}
+
+TEST(ReedsSheppSteering, NanometrePairOfIssue17)
+{
+    // The long run's pair (ρ = 3.7, 6.2e-9 m and 6.7e-9 rad apart, ~30 m from the origin).
+    // d(a, b) = 2.1845e-5 (R+L+R−L−) was right; from the state m at a quarter of that path
+    // (just past the first arc) 8.1 took the goal's circle, 4.4e-12·ρ from m's, as the same
+    // circle (the tiny-straight snap was 1e-11·ρ whatever the problem's size) and returned
+    // a one-arc R− of 5.47e-6 that missed the goal by 2.1e-11 m, so d(a, m) + d(m, b) came
+    // out 1.09e-5 below d(a, b). Checked in the world frame as reported (m = sample(a, path,
+    // t), as interpolate() does) and in a's frame for t = 0.01 … 0.99, at ρ = 3.7 and the
+    // pair rescaled about a (offset·ρ/3.7) at every radius.
+    const Pose2 a{-10.477274292842965, -28.309231108725573, -0.59329491888008934};
+    const Pose2 b{-10.477274297959523, -28.309231105294771, -0.5932949122221074};
+    {
+        const ReedsSheppSteering rs(3.7);
+        const PosePair p{a, b, "issue-17"};
+        const double tol = kRel * test::scale(p, 3.7);
+        const ReedsSheppPath path = rs.solve(a, b);
+        EXPECT_EQ(path.path.word(), "R+L+R-L-");
+        EXPECT_NEAR(path.length(), 2.1845e-5, 1e-9);
+        for (double t : {0.25, 0.5, 0.75})
+        {
+            const Pose2 m = rs.sample(a, path, t);
+            EXPECT_NEAR(rs.distance(a, m) + rs.distance(m, b), path.length(), tol) << "world frame, t=" << t;
+            // m → b ends within rounding of b (the R− missed it by 2.1e-11 m).
+            EXPECT_LE(test::poseError(endPose(m, rs.solve(m, b).path), b, 3.7), kReach * test::scale(p, 3.7)) << "t=" << t;
+        }
+    }
+    const Pose2 offset = toLocalFrame(a, b);
+    std::array<ReedsSheppPath, kReedsSheppMaxCandidates> all;
+    for (double rho : kNanoRadii)
+    {
+        const ReedsSheppSteering rs(rho);
+        const ReedsSheppSteering weighted(rho, ReedsSheppCost{2.5, 0.7 * rho});
+        const double k = rho / 3.7;
+        const Pose2 goal = test::fromLocal(a, Pose2{offset.x * k, offset.y * k, offset.theta * k});
+        NanoStats st;
+        for (const PosePair &p : {PosePair{a, goal, "issue-17"}, PosePair{goal, a, "issue-17 swapped"}})
+        {
+            checkNanoPair(rs, weighted, p, true, st, all);
+            if (HasFatalFailure())
+                return;
+            const PosePair q{Pose2{0.0, 0.0, 0.0}, toLocalFrame(p.from, p.to), p.kind + " local"};
+            const ReedsSheppPath local = rs.solve(q.from, q.to);
+            for (int i = 1; i < 100; ++i)
+            {
+                const Pose2 mid = rs.sample(q.from, local, 0.01 * i);
+                ASSERT_NEAR(rs.distance(q.from, mid) + rs.distance(mid, q.to), local.length(), kRel * test::scale(q, rho))
+                    << q.kind << " rho=" << rho << " t=" << 0.01 * i;
+            }
+        }
     }
 }
 

@@ -110,6 +110,64 @@ namespace kinosteer::test
         return out;
     }
 
+    /// Pose pairs a fraction of a micrometre apart far from the origin (issue 17). The start
+    /// has coordinates of magnitude log-uniform in [0.1, @p maxCoord] metres (either sign)
+    /// and a uniform heading; the goal is @p minSep … @p maxSep metres away and its heading
+    /// differs by ±(@p minSep … @p maxSep) rad, both log-uniform (one pair in eight keeps the
+    /// heading). A third of the goals ("nano") lie in a random direction, a third
+    /// ("nano-axial") nearly on the start's heading line, ahead or behind, with a lateral
+    /// share log-uniform in [1e-6, 1e-1]: there the shortest Reeds–Shepp words are CC|CC and
+    /// C|CC|C with arcs down to ~1e-6·ρ, and nearly every Dubins word a full loop. The last
+    /// third ("nano-path") end a forward path of three segments (L, S or R, unit radius:
+    /// arcs of minSep … maxSep rad), which Dubins reaches without a loop. The pair is the doubles built here: b's coordinates carry the
+    /// rounding of numbers up to 1e3, far above the last bits of the separation.
+    inline std::vector<PosePair> nanoPairs(std::mt19937_64 &rng, std::size_t n, double minSep = 1e-10,
+                                           double maxSep = 1e-6, double maxCoord = 1e3)
+    {
+        std::vector<PosePair> out;
+        out.reserve(n);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        std::uniform_real_distribution<double> ang(-kPi, kPi);
+        auto logUniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, unit(rng)); };
+        auto signed_ = [&](double magnitude) { return unit(rng) < 0.5 ? -magnitude : magnitude; };
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double ax = signed_(logUniform(0.1, maxCoord));
+            const double ay = signed_(logUniform(0.1, maxCoord));
+            const Pose2 a{ax, ay, ang(rng)};
+            const double d = logUniform(minSep, maxSep);
+            const double dth = unit(rng) < 0.125 ? 0.0 : signed_(logUniform(minSep, maxSep));
+            if (i % 3 == 2)
+            {
+                // The end of a forward path of three segments (each L, S or R) of such lengths.
+                CarPath path;
+                path.radius = 1.0;
+                path.count = 3;
+                for (std::size_t k = 0; k < 3; ++k)
+                {
+                    const double pick = unit(rng);
+                    const SegmentType t = pick < 1.0 / 3 ? SegmentType::Left
+                                                         : (pick < 2.0 / 3 ? SegmentType::Straight : SegmentType::Right);
+                    path.segments[k] = CarSegment{t, logUniform(minSep, maxSep)};
+                }
+                Pose2 b = endPose(a, path);
+                b.theta = wrapPi(b.theta);
+                out.push_back({a, b, "nano-path"});
+                continue;
+            }
+            const bool axial = i % 3 == 1;
+            double dir = ang(rng);
+            if (axial)
+            {
+                const double back = unit(rng) < 0.5 ? 0.0 : kPi;
+                dir = a.theta + back + signed_(logUniform(1e-6, 1e-1));
+            }
+            const Pose2 b{a.x + d * std::cos(dir), a.y + d * std::sin(dir), wrapPi(a.theta + dth)};
+            out.push_back({a, b, axial ? "nano-axial" : "nano"});
+        }
+        return out;
+    }
+
     /// Calls @p solve on two OMPL states holding @p a and @p b (allocated from @p space).
     template <class Space, class Solve>
     auto withOmplStates(const Space &space, const Pose2 &a, const Pose2 &b, Solve solve)
