@@ -82,7 +82,7 @@ namespace kinosteer
         /// @param r energy weight of the cost τ + r∫‖a‖², s⁵/m² (> 0)
         /// @throws std::invalid_argument when r is not positive and finite, or the limits are invalid.
         explicit FixedFinalStateSteering(const DoubleIntegratorLimits<D> &limits, double r = 1.0)
-          : limits_(limits), r_(r)
+          : limits_(limits), r_(r), rootR_(std::sqrt(r)), quarterRootR_(std::sqrt(std::sqrt(r)))
         {
             limits_.validate();
             if (!(r > 0.0) || !std::isfinite(r))
@@ -116,14 +116,17 @@ namespace kinosteer
             return tau + ((g / tau - b) / tau + a) / tau;
         }
 
-        /// The optimal connection. Identical states give duration 0 and cost 0.
+        /// The optimal connection. Identical states give duration 0 and cost 0; any two
+        /// distinct finite states (with finite differences) get the global minimum of c(τ):
+        /// τ* is a root of the cost quartic to rounding (minimizeFreeTimeCost() in Quartic.h
+        /// states the guarantee), so c(τ*) ≤ c(τ) for every τ > 0 up to the rounding of c.
         /// @throws std::invalid_argument when a state has a non-finite entry.
+        /// @throws std::logic_error only when the scaled coefficients leave the double range
+        ///         (a position difference that overflows, |Δp| > DBL_MAX), never otherwise.
         Path solve(const Vector &from, const Vector &to) const
         {
             if (!from.allFinite() || !to.allFinite())
                 throw std::invalid_argument("FixedFinalStateSteering: non-finite state");
-            double alpha, beta, gamma;
-            costCoefficients(from, to, alpha, beta, gamma);
             Path path;
             path.start = from;
             // τ = 0 reaches only the start itself: c*(x, x) = 0. Any other target, however
@@ -131,23 +134,30 @@ namespace kinosteer
             // the distance: the cost is discontinuous on the diagonal).
             if (from == to)
                 return path;
-            double roots[4];
-            const int n = solveDepressedQuartic(-alpha, 2.0 * beta, -3.0 * gamma, roots);
-            double bestTau = 0.0, bestCost = std::numeric_limits<double>::infinity();
-            for (int k = 0; k < n; ++k)
+            // τ = σ·s with σ an exact power of two near the time scale max(r^¼·√|Δ|, √r·|v|):
+            // the scaled coefficients α̂ = α/σ², β̂ = β/σ³, γ̂ = γ/σ⁴ are O(1) (no overflow or
+            // underflow of Δ², v² at tiny or huge scales, no rounding added) and
+            // c(τ) = σ·ĉ(s) with ĉ(s) = s + α̂/s − β̂/s² + γ̂/s³.
+            double scale = 0.0;
+            for (int i = 0; i < D; ++i)
+                scale = std::max({scale, quarterRootR_ * std::sqrt(std::fabs(to(i) - from(i))),
+                                  rootR_ * std::fabs(from(D + i)), rootR_ * std::fabs(to(D + i))});
+            int exponent = 0;
+            std::frexp(scale, &exponent);
+            const double sigma = std::ldexp(1.0, exponent), inv = std::ldexp(1.0, -exponent);
+            double as = 0.0, bs = 0.0, gs = 0.0;
+            for (int i = 0; i < D; ++i)
             {
-                const double tau = roots[k];
-                if (!(tau > 0.0))
-                    continue;
-                const double c = tau + ((gamma / tau - beta) / tau + alpha) / tau;
-                if (c < bestCost)
-                {
-                    bestCost = c;
-                    bestTau = tau;
-                }
+                const double dp = ((to(i) - from(i)) * inv) * inv, v0 = from(D + i) * inv, v1 = to(D + i) * inv;
+                as += v0 * v0 + v0 * v1 + v1 * v1;
+                bs += dp * (v0 + v1);
+                gs += dp * dp;
             }
-            if (!(bestTau > 0.0))
-                throw std::logic_error("FixedFinalStateSteering: the cost quartic has no positive root");
+            // The cheapest positive root of s⁴ − α̂s² + 2β̂s − 3γ̂ (proven brackets, no throw).
+            const FreeTimeCostMinimum best = minimizeFreeTimeCost(4.0 * r_ * as, 12.0 * r_ * bs, 12.0 * r_ * gs);
+            const double bestTau = sigma * best.tau, bestCost = sigma * best.cost;
+            if (!(bestTau > 0.0) || !std::isfinite(bestCost))
+                throw std::logic_error("FixedFinalStateSteering: no optimal duration (states out of the double range?)");
             path.duration = bestTau;
             path.cost = bestCost;
             const double it = 1.0 / bestTau;
@@ -286,5 +296,7 @@ namespace kinosteer
     private:
         DoubleIntegratorLimits<D> limits_;
         double r_;
+        double rootR_;         ///< √r, for the time scale of solve()
+        double quarterRootR_;  ///< r^¼, for the time scale of solve()
     };
 }  // namespace kinosteer
