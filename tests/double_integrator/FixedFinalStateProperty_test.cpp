@@ -204,7 +204,8 @@ TEST(FixedFinalStateProperty, ManyPairs3D) { checkManyPairs<3>(93); }
 
 /// The pair that made the solver throw "the cost quartic has no positive root": the linear
 /// term 24rΣΔ(v₀ + v₁) is 3.4e-7 against 12.1 and 399 (3.8e-9 after scaling), and the
-/// textbook resolvent m lost s² = 2m − p ≈ 7e-18 to cancellation (s = 0: no roots).
+/// textbook resolvent m lost s² = 2m − p ≈ q²/(p² − 4r) = 3.3e-18 (against |p| = 0.61) to
+/// cancellation (s = 0: no roots).
 TEST(FixedFinalStateProperty, RegressionTinyLinearTerm)
 {
     const FixedFinalStateSteering<2> steer(DoubleIntegratorLimits<2>::box(-10.0, 10.0, 2.0, 1.0), 1.0);
