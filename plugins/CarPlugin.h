@@ -28,14 +28,21 @@ namespace kinosteer::plugins
     using plugin::positiveNumber;
 
     /// Fills the parts of a car setup that do not depend on Dubins vs Reeds–Shepp.
+    /// @param controlStateSpace the state space of the control planners (their nearest
+    ///        neighbours and goal distance); null: @p space itself.
     template <class Space, class Propagator>
     plugin::SystemSetup carSetup(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds,
                                  std::shared_ptr<Space> space, bool reverse,
-                                 std::function<std::shared_ptr<Propagator>(ompl::control::SpaceInformation *)> prop)
+                                 std::function<std::shared_ptr<Propagator>(ompl::control::SpaceInformation *)> prop,
+                                 std::shared_ptr<Space> controlStateSpace = nullptr)
     {
         const double rho = space->turningRadius();
         const double speed = positiveNumber(keys, "speed", 1.0);
         space->setBounds(bounds);
+        if (!controlStateSpace)
+            controlStateSpace = space;
+        else
+            controlStateSpace->setBounds(bounds);
         plugin::SystemSetup s;
         s.steeringSpace = space;
         s.steeringValidator = [](const ompl::base::SpaceInformationPtr &si) -> ompl::base::MotionValidatorPtr {
@@ -46,8 +53,8 @@ namespace kinosteer::plugins
                             const ompl::base::State *b) -> std::unique_ptr<collision::PathTraversal> {
             return std::make_unique<collision::CarPathTraversal>(poseOf(a), raw->path(a, b).path);
         };
-        s.controlStateSpace = space;
-        s.controlSpace = std::make_shared<CarControlSpace>(space, speed, 1.0 / rho, reverse);
+        s.controlStateSpace = controlStateSpace;
+        s.controlSpace = std::make_shared<CarControlSpace>(controlStateSpace, speed, 1.0 / rho, reverse);
         s.propagator = [prop](ompl::control::SpaceInformation *si, bool steer) -> ompl::control::StatePropagatorPtr {
             ompl::control::StatePropagatorPtr p = prop(si);
             return steer ? p : plugin::withoutSteering(si, p);

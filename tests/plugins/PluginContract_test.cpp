@@ -13,6 +13,7 @@
 #include <ompl/base/ScopedState.h>
 #include <ompl/control/SpaceInformation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -27,6 +28,27 @@ namespace oc = ompl::control;
 
 namespace
 {
+    /// Keys from a map of numbers (the rest take their defaults).
+    class NumberKeys : public plugin::Keys
+    {
+    public:
+        explicit NumberKeys(std::map<std::string, double> values) : values_(std::move(values)) {}
+        bool has(const std::string &key) const override { return values_.count(key) > 0; }
+        double number(const std::string &key, double fallback) const override
+        {
+            const auto it = values_.find(key);
+            return it == values_.end() ? fallback : it->second;
+        }
+        std::string string(const std::string &, const std::string &fallback) const override { return fallback; }
+        [[noreturn]] void fail(const std::string &key, const std::string &message) const override
+        {
+            throw std::runtime_error("key " + key + ": " + message);
+        }
+
+    private:
+        std::map<std::string, double> values_;
+    };
+
     /// No keys set: every plugin's defaults.
     class DefaultKeys : public plugin::Keys
     {
@@ -72,30 +94,12 @@ namespace
     {
         std::size_t traversals{0}, infeasible{0}, controlSteps{0}, steeredSteps{0};
     };
-}  // namespace
 
-TEST(PluginContract, EveryPluginKeepsIt)
-{
-    harness::PluginLoader loader;
-    const std::vector<std::string> names = loader.available();
-    std::cout << "[ plugins  ]";
-    for (const auto &n : names)
-        std::cout << " " << n;
-    std::cout << "\n";
-    for (const char *expected : {"dubins", "reeds_shepp", "unicycle_sinusoid", "se2"})
-        EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected << " not found";
-
-    std::mt19937_64 rng(test::seed(5401));
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    ob::RealVectorBounds bounds(2);
-    bounds.setLow(-10);
-    bounds.setHigh(10);
-    const std::size_t pairs = test::scaled(300);
-    for (const auto &name : names)
+    /// The contract for one system's setup (@p name for the messages).
+    void checkContract(const std::string &name, const plugin::SystemSetup &s, std::mt19937_64 &rng,
+                       std::size_t pairs)
     {
-        SCOPED_TRACE(name);
-        const auto loaded = loader.load(name);
-        const plugin::SystemSetup s = loaded->system().create(DefaultKeys(), bounds);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
         ASSERT_TRUE(s.steeringSpace) << name;
         ASSERT_TRUE(s.pose && s.setPose) << name;
         Counts counts;
@@ -226,4 +230,79 @@ TEST(PluginContract, EveryPluginKeepsIt)
                   << " declared infeasible), " << counts.controlSteps
                   << " sampled control steps, " << counts.steeredSteps << " steered control steps\n";
     }
+}  // namespace
+
+TEST(PluginContract, EveryPluginKeepsIt)
+{
+    harness::PluginLoader loader;
+    const std::vector<std::string> names = loader.available();
+    std::cout << "[ plugins  ]";
+    for (const auto &n : names)
+        std::cout << " " << n;
+    std::cout << "\n";
+    for (const char *expected : {"dubins", "reeds_shepp", "unicycle_sinusoid", "se2"})
+        EXPECT_NE(std::find(names.begin(), names.end(), expected), names.end()) << expected << " not found";
+
+    std::mt19937_64 rng(test::seed(5401));
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(-10);
+    bounds.setHigh(10);
+    const std::size_t pairs = test::scaled(300);
+    for (const auto &name : names)
+    {
+        SCOPED_TRACE(name);
+        const auto loaded = loader.load(name);
+        checkContract(name, loaded->system().create(DefaultKeys(), bounds), rng, pairs);
+    }
+}
+
+
+TEST(PluginContract, SymmetricDubinsKeepsIt)
+{
+    // dubins with symmetric = 1 (OMPL.app's dubinssymmetric): the traversal is the symmetric
+    // space's path — some connections driven backwards — and the control planners keep the
+    // forward car (its forward Dubins space).
+    harness::PluginLoader loader;
+    const auto loaded = loader.load("dubins");
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(-10);
+    bounds.setHigh(10);
+    const plugin::SystemSetup s = loaded->system().create(NumberKeys({{"symmetric", 1.0}}), bounds);
+    ASSERT_TRUE(s.steeringSpace && s.controlStateSpace);
+    EXPECT_TRUE(s.symmetric);
+    EXPECT_TRUE(s.steeringSpace->hasSymmetricDistance());
+    EXPECT_FALSE(s.steeringSpace->isMetricSpace());
+    EXPECT_FALSE(s.controlStateSpace->hasSymmetricDistance());
+    EXPECT_NE(s.steeringSpace, s.controlStateSpace);
+    EXPECT_NO_THROW(s.steeringSpace->sanityChecks());
+
+    const plugin::SystemSetup plain = loaded->system().create(DefaultKeys(), bounds);
+    EXPECT_FALSE(plain.symmetric);
+    EXPECT_EQ(plain.steeringSpace, plain.controlStateSpace);
+    EXPECT_THROW(loaded->system().create(NumberKeys({{"symmetric", 2.0}}), bounds), std::runtime_error);
+    const auto keys = loaded->system().keys();
+    EXPECT_TRUE(std::any_of(keys.begin(), keys.end(), [](const plugin::KeyDoc &k) { return k.key == "symmetric"; }));
+
+    // Some traversals drive backwards (a traversal's pose moves against its heading).
+    auto si = std::make_shared<ob::SpaceInformation>(s.steeringSpace);
+    si->setup();
+    ob::StateSamplerPtr sampler = si->allocStateSampler();
+    ob::State *a = si->allocState(), *b = si->allocState();
+    std::size_t backwards = 0;
+    for (int k = 0; k < 200; ++k)
+    {
+        sampler->sampleUniform(a);
+        sampler->sampleUniform(b);
+        const auto tr = s.traversal(a, b);
+        const double h = 1e-3 * tr->duration();
+        const Pose2 p0 = tr->pose(0.0), p1 = tr->pose(h);
+        if ((p1.x - p0.x) * std::cos(p0.theta) + (p1.y - p0.y) * std::sin(p0.theta) < 0.0)
+            ++backwards;
+    }
+    si->freeState(a);
+    si->freeState(b);
+    EXPECT_GT(backwards, 0u);
+
+    std::mt19937_64 rng(test::seed(5402));
+    checkContract("dubins symmetric=1", s, rng, test::scaled(300));
 }
