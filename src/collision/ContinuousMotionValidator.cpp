@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "kinosteer/dubins/DubinsSteering.h"
+#include "kinosteer/dubins/SymmetricDubinsSteering.h"
 #include "kinosteer/reeds_shepp/ReedsSheppSteering.h"
 
 namespace kinosteer::collision
@@ -311,6 +312,10 @@ namespace kinosteer::collision
         TraversalFactory carFactoryFor(const ompl::base::SpaceInformationPtr &si)
         {
             const auto *space = si->getStateSpace().get();
+            // DubinsStateSpace (forward or symmetric: its path may be a b→a path driven in
+            // reverse, a CarPath with negative lengths that the traversal follows as it is).
+            if (const auto *sd = dynamic_cast<const SE2SteeringStateSpace<SymmetricDubinsSteering> *>(space))
+                return carTraversalFactory(sd);
             if (const auto *d = dynamic_cast<const SE2SteeringStateSpace<DubinsSteering> *>(space))
                 return carTraversalFactory(d);
             if (const auto *rs = dynamic_cast<const SE2SteeringStateSpace<ReedsSheppSteering> *>(space))

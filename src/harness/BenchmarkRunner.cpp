@@ -860,9 +860,13 @@ namespace kinosteer::harness
                     throw ConfigError(where("system") + ": system = " + system + " contradicts statespace = " +
                                       pb.statespace + " (the " + it->second + " system)");
                 if (pb.statespace == "dubinssymmetric")
-                    throw ConfigError(where("statespace") +
-                                      ": statespace = dubinssymmetric (OMPL's Dubins distance taken as the shorter "
-                                      "of both directions) is not supported; use dubins or reedsshepp");
+                {
+                    // OMPL's DubinsStateSpace(ρ, true): the dubins system's symmetric mode.
+                    if (cfg.has("problem", "symmetric") && cfg.requireNumber("problem", "symmetric") != 1.0)
+                        throw ConfigError(cfg.where(*cfg.find("problem", "symmetric")) +
+                                          ": symmetric contradicts statespace = dubinssymmetric");
+                    keyDefaults["symmetric"] = 1.0;
+                }
                 pb.geometricOnly = it->second != "se2";
                 return it->second;
             }

@@ -28,6 +28,7 @@ if(TARGET kinosteer_benchmark)
   kinosteer_harness_case(bad_fraction "goal_tolerance = 0.1" "goal_tolerance = 0.1\nlongest_valid_segment_fraction = 2" 1 "case.cfg:15: longest_valid_segment_fraction = 2 is not a valid value")
   kinosteer_harness_case(unknown_planner_setting "rrt.range = 3" "rrt.range = 3\nproblem.longest_valid_segmnt_fraction = 0.1" 1 "case.cfg:28: unknown planner setting 'problem.longest_valid_segmnt_fraction' \\(did you mean 'problem.longest_valid_segment_fraction'\\?\\)")
   kinosteer_harness_case(bad_statespace "system = dubins" "statespace = dubbins" 1 "case.cfg:4: statespace = dubbins is not one of dubins, dubinssymmetric, reedsshepp .*did you mean 'dubins'")
+  kinosteer_harness_case(symmetric_contradicts "system = dubins" "statespace = dubinssymmetric\nsymmetric = 0" 1 "case.cfg:5: symmetric contradicts statespace = dubinssymmetric")
   kinosteer_harness_case(statespace_contradicts "system = dubins" "system = dubins\nstatespace = reedsshepp" 1 "case.cfg:4: system = dubins contradicts statespace = reedsshepp")
   kinosteer_harness_case(bad_save_paths "seed = 3" "seed = 3\nsave_paths = some" 1 "case.cfg:[0-9]+: save_paths = some: use none, all, or shortest")
   kinosteer_harness_case(se3_problem "start.x = -5" "start.x = -5\nstart.z = 0" 1 "case.cfg:9: start.z: SE\\(3\\) problems are not supported")
@@ -122,7 +123,7 @@ endif()
 # defects, which must abort as documented).
 find_package(Python3 COMPONENTS Interpreter)
 if(TARGET kinosteer_benchmark AND Python3_Interpreter_FOUND)
-  foreach(_system se2 dubins reeds_shepp unicycle_sinusoid lqr_double_integrator)
+  foreach(_system se2 dubins dubins_symmetric reeds_shepp unicycle_sinusoid lqr_double_integrator)
     add_test(NAME harness_planner_matrix_${_system}
       COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/planner_matrix.py $<TARGET_FILE:kinosteer_benchmark>
         ${_system} ${CMAKE_CURRENT_BINARY_DIR}/matrix)

@@ -24,6 +24,7 @@ os.makedirs(work, exist_ok=True)
 extra, threshold = {
     "se2": ("", 0.5),
     "dubins": ("turningradius = 1\n", THRESHOLD_CAR),
+    "dubins_symmetric": ("turningradius = 1\nsymmetric = 1\n", THRESHOLD_CAR),
     "reeds_shepp": ("turningradius = 1\n", THRESHOLD_CAR),
     "unicycle_sinusoid": ("v_max = 1\nomega_max = 1\n", THRESHOLD_UNICYCLE),
     "lqr_double_integrator": ("a_max = 1\nv_max = 1.5\n", THRESHOLD_DI),
@@ -39,7 +40,8 @@ assert len(names) == 37, "expected 37 planner names, got %d:\n%s" % (len(names),
 
 cfg = os.path.join(work, "matrix_%s.cfg" % system)
 with open(cfg, "w") as f:
-    f.write("[problem]\nname = matrix_%s\nsystem = %s\n%s" % (system, system, extra))
+    plugin = "dubins" if system == "dubins_symmetric" else system  # the dubins system's symmetric mode
+    f.write("[problem]\nname = matrix_%s\nsystem = %s\n%s" % (system, plugin, extra))
     f.write("world.primitives = box 0 4 1 1\nrobot.footprint = box 0.6 0.4 0.2\n")
     f.write("start.x = -1\nstart.y = 0\nstart.theta = 0\ngoal.x = 1\ngoal.y = 0\ngoal.theta = 0\n")
     f.write("threshold = %g\nvolume.min.x = -6\nvolume.min.y = -6\nvolume.max.x = 6\nvolume.max.y = 6\n" % threshold)

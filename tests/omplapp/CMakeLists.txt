@@ -29,6 +29,9 @@ kinosteer_omplapp_case(maze_kcar Maze_kcar.cfg 14 "kinematic_car is planned as t
 # planners only; Reeds-Shepp is symmetric, so all 7 run; Dubins is not: est rrt kpiece (3).
 kinosteer_omplapp_case(maze_reedsshepp Maze_planar.cfg 7 "statespace = reedsshepp is OMPL.app's geometric SE\\(2\\) problem"
   "statespace = reedsshepp@@turningradius = 3")
+# dubinssymmetric is symmetric (not metric): all 7 planners run.
+kinosteer_omplapp_case(maze_dubinssymmetric Maze_planar.cfg 7 "statespace = dubinssymmetric is OMPL.app's geometric SE\\(2\\) problem"
+  "statespace = dubinssymmetric@@turningradius = 3")
 kinosteer_omplapp_case(bugtrap_dubins BugTrap_planar.cfg 3 "refused geometric_SBL\\[analytical\\]: sbl needs a symmetric distance"
   "statespace = dubins@@turningradius = 2")
 
