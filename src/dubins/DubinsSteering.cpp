@@ -48,13 +48,42 @@ namespace kinosteer
             return std::min(1.0, std::fabs(x) + std::fabs(y) + std::fabs(phi));
         }
 
-        /// The inner tangent's length √u² for u² ≥ −slack, 0 for |u²| ≤ slack: circles that
-        /// touch to within the slack touch. The root amplifies rounding: u² is known to ~1e-15
+        /// The inner tangent's length √u² (for u² ≥ −innerSlack), 0 for u² ≤ @p slack
+        /// (Snaps::tangent): circles that touch to within the slack touch. The root amplifies rounding: u² is known to ~1e-15
         /// (a state on a path, 2ρ from the origin, is ~4e-16 off it), so a contact comes out
         /// as u ~ 3e-8, which turns both arcs by −u/2 and makes a last arc of a few 1e-9 a
         /// full loop (seen: d(m, b) from a state m on an LRL loop of a near pair). With u = 0
         /// the word's length changes by O(u³) and its end by ~u²/4 ≤ slack/4.
         inline double innerStraight(double u2, double slack) { return u2 <= slack ? 0.0 : std::sqrt(u2); }
+
+        /// Relative rounding of u² = B_x² + w(w − 4) and of the goal it is formed from: 8 ulp
+        /// of the magnitude of its terms (innerSlack).
+        constexpr double kInnerRound = 8.0 * std::numeric_limits<double>::epsilon();
+
+        /// The slack of the inner tangents' existence test u² ≥ −slack (ρ² units): the rounding
+        /// bound of u², kInnerRound·T with T = (|x| + |sin φ|)² + (|y| + 1 − cos φ)(|y| + 1 − cos φ
+        /// + 4) ≥ the magnitude of its terms (the same for LSR and RSL). Near contact T ≤ ~13
+        /// for goals up to 2ρ out, so the slack (≤ 2.3e-14) covers the ~4·(1e-16·|goal|) that
+        /// the goal's own rounding moves u² (a state on a path 2ρ out is ~4e-16 off it).
+        ///
+        /// Only rounding, not kTangentSlack · problemScale: the existence of an inner tangent
+        /// must not change along its own path. From a state m on the first arc of an LSR (RSL)
+        /// the two circles are the same, so u² is the same to rounding, while the problem is
+        /// smaller; a slack scaled with the problem admitted a contact from the start that m
+        /// refused, and from m the rest was a loop (seen: u² = −9.5e-19 of a 2.0e-6·ρ goal
+        /// ending a forward L R built 0.3 m out: slack 2.0e-18 from a, 8.1e-19 from m at half
+        /// the path, 3.9e-19 at three quarters). A goal with u² < 0 beyond rounding is inside
+        /// the overlap of the circles and needs a loop from a and from every state on the way.
+        /// (A floor, 1e-15 below 1e-3·ρ as the snaps', was consistent but admitted overlaps
+        /// whose zero-length tangent then took its first arc from B's direction and missed a
+        /// 1.8e-9·ρ goal by 7.9e-13·ρ, 1.6× what its end may miss.) Goals whose inputs carry
+        /// more rounding than their own magnitude (built far out, then moved near the
+        /// origin) are taken as given.
+        inline double innerSlack(double x, double y, double sphi, double omc)
+        {
+            const double a = std::fabs(x) + std::fabs(sphi), b = std::fabs(y) + omc;
+            return kInnerRound * (a * a + b * (b + 4.0));
+        }
 
         /// Arcs within a snap angle of a full turn are taken as empty. The Dubins distance
         /// is discontinuous: a goal a rounding error "behind" the end of a short straight
@@ -71,8 +100,25 @@ namespace kinosteer
         constexpr double kArcSnap = 4e-10;
 
         /// A straight part shorter than this (normalized) has no reliable direction: its
-        /// circles coincide, and the word is taken as a single arc (end moved ≤ 2π·1e-11·ρ;
-        /// scaled by the problem's size as kArcSnap).
+        /// circles coincide, and the word is taken as a single arc (scaled by the problem's
+        /// size as kArcSnap, down to kSnapFloor·kTinyStraight = 1e-14). The single arc has no
+        /// straight: t = u = 0, v = φ. The goal is then off the arc's end by exactly the
+        /// centre offset A (|A| = u < the threshold), and a state m on the arc has the same
+        /// circle, so from m the goal is off by |A| + the rounding of m: below the threshold
+        /// again, and the rest is the same single arc. Keeping u as a straight driven forward
+        /// (t = 0) moved the end by u along the start's heading, whatever A's direction, so it
+        /// missed by |A − u·e| ≤ 2|A|, and from m the offset was that: above the threshold for
+        /// |A| > threshold/2, where d(m, b) is a full loop. Seen on goals at the end of short
+        /// arcs built 1e3 m from the origin, which lie ~1e-14·ρ off the arc (their
+        /// coordinates' rounding): |A| = 5.7e-15 (ρ = 1), the LSL(0, 5.7e-15, 1.7e-9) ended
+        /// 1.07e-14 from b, and from m at a quarter of it d(m, b) was RSR(2π − 5e-7, …) where
+        /// the rest is an arc of 1.3e-9. Dropping u shortens the word by u ≤ 1e-11·ρ, as
+        /// much as the straight could lengthen or shorten the true path.
+        /// The margin of that consistency: A is formed without cancellation (1 − cos φ is
+        /// computed as such), so from m it carries ~2.2e-16 of the problem's size s (in ρ),
+        /// against a threshold of 1e-11·s (1e-14 below s = 1e-3, 1e-11 above s = 1): 2e-5 of
+        /// the threshold, or 2e-5·s for s > 1 (a goal within 2e-5 of the threshold of it may
+        /// still flip).
         constexpr double kTinyStraight = 1e-11;
 
         /// A snapped word is not a path to the goal: it ends up to ~(1 + u)·ε·ρ away, and near
@@ -93,7 +139,9 @@ namespace kinosteer
         /// 1e-10 rad pairs that the old 1e-11·ρ and 4e-10 rad faked paths for.
         constexpr double kSnapFloor = 1e-3;
 
-        /// The tangent slack, arc snap and tiny-straight threshold of one goal.
+        /// The tangent slack (CCC's middle circle and innerStraight's contact; the inner
+        /// tangents' existence test takes innerSlack), arc snap and tiny-straight threshold of
+        /// one goal.
         struct Snaps
         {
             double tangent, arc, tinyStraight;
@@ -228,16 +276,17 @@ namespace kinosteer
             // (free of the cancellation in |B|² − 4). The first arc is ∠B + atan2(2, u) =
             // ∠(B·(u + 2i)), one arctangent.
             {
+                const double islack = innerSlack(x, y, sphi, omc);
                 const double bx = x + sphi, wl = y + omc, by = wl - 2.0;
                 const double u2 = bx * bx + wl * (wl - 4.0);
-                if (u2 >= -slack)
+                if (u2 >= -islack)
                 {
                     const double u = innerStraight(u2, slack);
                     w[n++] = CscWord{DubinsWord::LSR, u + absPhi, u, bx * u - 2.0 * by, by * u + 2.0 * bx, phi, true};
                 }
                 const double rbx = x - sphi, rwl = -y + omc, rby = rwl - 2.0;
                 const double ru2 = rbx * rbx + rwl * (rwl - 4.0);
-                if (ru2 >= -slack)
+                if (ru2 >= -islack)
                 {
                     const double u = innerStraight(ru2, slack);
                     w[n++] =
@@ -255,13 +304,13 @@ namespace kinosteer
                 const CscWord &c = w[i == 0 ? first : (i == first ? 0 : i)];
                 if (!sink.worth(c.lowerBound))
                     continue;  // later words have larger bounds, but the sink may collect all
-                double t, snapped = 0.0;
+                double t, u = c.u, snapped = 0.0;
                 if (!c.inner && c.u < sn.tinyStraight)
-                    t = 0.0;  // coincident circles: the word is one arc
+                    t = u = 0.0;  // coincident circles: the word is one arc (kTinyStraight)
                 else
                     t = snapArc(fastAtan2(c.cy, c.cx), sn.arc / std::max(1.0, c.u), std::max(1.0, c.u), snapped);
                 const double v = snapArc(c.inner ? t - c.phi : c.phi - t, sn.arc, 1.0, snapped);
-                sink.add(c.word, t, c.u, v, snapped);
+                sink.add(c.word, t, u, v, snapped);
             }
             // CCC: a middle circle touching both end circles; its arc p = π + 2δ ≥ π,
             // δ = atan2(√(4 − |A|²/4), |A|/2); t = ∠A + δ + π/2 = ∠(A·(|A|/2 + i h)) + π/2.
@@ -299,12 +348,15 @@ namespace kinosteer
             double scale = 1.0;  ///< problemScale of the goal, for finishOuter's snaps
         };
 
-        /// The arcs of an outer-tangent word, exactly as evaluateAll computes them.
-        inline void finishOuter(double cx, double cy, double u, double ph, const Snaps &sn, double &t, double &v)
+        /// The arcs of an outer-tangent word, exactly as evaluateAll computes them (a straight
+        /// below the tiny-straight threshold is dropped: see kTinyStraight).
+        inline void finishOuter(double cx, double cy, double &u, double ph, const Snaps &sn, double &t, double &v)
         {
             double snapped = 0.0;
-            t = u < sn.tinyStraight ? 0.0
-                                    : snapArc(fastAtan2(cy, cx), sn.arc / std::max(1.0, u), std::max(1.0, u), snapped);
+            const bool tiny = u < sn.tinyStraight;
+            t = tiny ? 0.0 : snapArc(fastAtan2(cy, cx), sn.arc / std::max(1.0, u), std::max(1.0, u), snapped);
+            if (tiny)
+                u = 0.0;
             v = snapArc(ph - t, sn.arc, 1.0, snapped);
         }
 
@@ -363,12 +415,13 @@ namespace kinosteer
                     return;
                 }
                 double snapped = 0.0;
-                const double t = u < sn.tinyStraight
-                                     ? 0.0
-                                     : snapArc(fastAtan2(cy, cx), sn.arc / std::max(1.0, u), std::max(1.0, u), snapped);
+                const bool tiny = u < sn.tinyStraight;  // one arc, no straight (kTinyStraight)
+                const double t =
+                    tiny ? 0.0 : snapArc(fastAtan2(cy, cx), sn.arc / std::max(1.0, u), std::max(1.0, u), snapped);
+                const double s = tiny ? 0.0 : u;
                 const double v = snapArc(ph - t, sn.arc, 1.0, snapped);
-                const double len = t + u + v;
-                consider(len, len + kSnapPenalty * snapped, w, t, u, v);
+                const double len = t + s + v;
+                consider(len, len + kSnapPenalty * snapped, w, t, s, v);
             };
             outer(DubinsWord::LSL, ax, ay, a, phi, sphi);
             outer(DubinsWord::RSR, rax, ray, ra, -phi, -sphi);
@@ -376,7 +429,8 @@ namespace kinosteer
             const double absPhi = std::max(0.0, std::fabs(phi) - kBoundMargin);
             const auto inner = [&](DubinsWord w, double bx, double wl, double ph) {
                 const double u2 = bx * bx + wl * (wl - 4.0);
-                if (!(u2 >= -slack))
+                // u² ≥ −innerSlack, the slack computed only when u² < 0 (NaN fails both).
+                if (!(u2 >= 0.0) && !(u2 >= -innerSlack(x, y, sphi, omc)))
                     return;
                 const double u = innerStraight(u2, slack);
                 if (!(u + absPhi < rank))

@@ -170,7 +170,7 @@ namespace
 
     struct NanoStats
     {
-        std::size_t pairs = 0, loops = 0, openSplits = 0;
+        std::size_t pairs = 0, loops = 0;
         double worstSplit = 0.0, worstOwnEnd = 0.0;
     };
 
@@ -215,18 +215,14 @@ namespace
             const DubinsPath first = dub.solve(origin, mid), second = dub.solve(mid, goal);
             ASSERT_LE(ownEnd(origin, mid, first), 1.0) << "f=" << f << " first part " << toString(first.word) << " " << where();
             ASSERT_LE(ownEnd(mid, goal, second), 1.0) << "f=" << f << " second part " << toString(second.word) << " " << where();
+            // Every kind, "nano-path" included: its goals (the end of unit-radius forward arcs,
+            // built up to 1e3 m out) lie ~1e-14 m off the arc, which the solver takes as a single
+            // arc (tiny straight). It once drove that straight forward whatever its direction,
+            // so the path missed by up to twice the offset and from m the rest was a loop (21
+            // of the 1333 default pairs at ρ = 1); see kTinyStraight in DubinsSteering.cpp. And
+            // an LSR whose circles overlap by u² = −9.5e-19 was admitted from a (slack 1e-12 of
+            // the goal's size) and refused from m (a smaller goal): see innerSlack.
             const double split = dub.distance(origin, mid) + dub.distance(mid, goal);
-            if (p.kind == "nano-path")
-            {
-                // Not asserted (open): goals at the end of a forward path of unit-radius arcs
-                // 1e-10 … 1e-6 long, built up to 1e3 m from the origin, carry ~1e-13 m of
-                // rounding, above the snaps' floor (1e-14·ρ, 4e-13 rad); at ρ = 1, where those
-                // arcs are the car's own, 21 of the 1333 default ones still split into an arc
-                // and a loop (none at the other radii). Counted and printed.
-                if (std::fabs(split - local.length()) > tol)
-                    ++st.openSplits;
-                continue;
-            }
             st.worstSplit = std::max(st.worstSplit, std::fabs(split - local.length()) / tol);
             ASSERT_NEAR(split, local.length(), tol) << "f=" << f << " " << toString(local.word) << " = "
                                                     << toString(first.word) << " + " << toString(second.word) << " " << where();
@@ -254,7 +250,7 @@ TEST(DubinsSteering, NanometrePairsFarFromTheOrigin)
         }
         std::cout << "[ nano     ] rho=" << rho << ": " << st.pairs << " pairs (" << st.loops
                   << " need a loop), worst split error " << st.worstSplit << " of the tolerance, worst end "
-                  << st.worstOwnEnd << " of its bound; nano-path splits off (not asserted): " << st.openSplits << "\n";
+                  << st.worstOwnEnd << " of its bound\n";
     }
 }
 
@@ -305,6 +301,61 @@ TEST(DubinsSteering, NanometrePairsWhereSnapsFakedAPath)
                     return;
             }
         }
+    }
+}
+
+TEST(DubinsSteering, TinyStraightSnapIsOneArc)
+{
+    // Two "nano-path" pairs of NanometrePairsFarFromTheOrigin (ρ = 1): b ends a left (right)
+    // arc of 1.69e-9 (2.20e-7) rad, built ~1e3 m out, and in a's frame lies off the arc's
+    // circle by A = (−5.0e-15, 2.8e-15) (|A| = 5.7e-15) and (−6.9e-15, …) (|A| = 7.2e-15),
+    // below the tiny-straight threshold 1e-14 of these problems: the word is one arc. It used to
+    // keep u = |A| as a straight driven forward, against A, so the path ended 2|A| = 1.1e-14 and
+    // 1.4e-14 from b; from m on it the offset was that, above the threshold, and d(m, b) a full
+    // loop (RSR of 2π + 1.1e-6): d(a, m) + d(m, b) exceeded d(a, b) by 2πρ.
+    const PosePair pairs[] = {
+        {{26.983802767832429, 926.56167971126206, -1.7334523270657836},
+         {26.983802767559187, 926.561679709597, -1.73345232537845}, "tiny straight"},
+        {{-109.04806200576508, -46.539411603705219, 0.18329221423285214},
+         {-109.04806178975308, -46.53941156366249, 0.18329199454078071}, "tiny straight"},
+    };
+    const DubinsSteering dub(1.0);
+    std::array<DubinsPath, 6> all;
+    for (const PosePair &p : pairs)
+    {
+        const Pose2 goal = toLocalFrame(p.from, p.to);
+        const DubinsPath local = dub.solve(Pose2{0.0, 0.0, 0.0}, goal);
+        EXPECT_EQ(local.path.segments[0].length, 0.0) << toString(p.from) << " -> " << toString(p.to);
+        EXPECT_EQ(local.path.segments[1].length, 0.0) << toString(p.from) << " -> " << toString(p.to);
+        // The single arc ends |A| < 1e-14 from the goal (heading: rounding only).
+        EXPECT_LE(test::poseError(endPose(Pose2{0.0, 0.0, 0.0}, local.path), goal, 1.0), 1e-14);
+        NanoStats st;
+        for (const PosePair &q : {p, PosePair{p.to, p.from, "tiny straight swapped"}})
+        {
+            checkNanoPair(dub, q, st, all);
+            if (HasFatalFailure())
+                return;
+        }
+    }
+}
+
+TEST(DubinsSteering, InnerTangentExistsAlongItsPath)
+{
+    // A "nano-path" pair (ρ = 1, KINOSTEER_TEST_SCALE=30): in a's frame the circles of LSR
+    // overlap by u² = −9.5e-19 (the goal 2.0e-6·ρ away, built 0.3 m out). The existence slack
+    // was 1e-12 of the goal's size: 2.0e-18 from a admitted LSR(1.0e-6, 0, 1.9e-7), 8.1e-19
+    // from m at half of it refused it, and d(m, b) was a loop. With only u²'s rounding admitted,
+    // the answer is a loop from a and from every state on it.
+    const PosePair p{{0.17567420547050283, 0.30032597265012484, -0.11645018625050874},
+                     {0.1756753896611766, 0.30032583412484465, -0.11644937893639752}, "inner contact"};
+    const DubinsSteering dub(1.0);
+    std::array<DubinsPath, 6> all;
+    NanoStats st;
+    for (const PosePair &q : {p, PosePair{p.to, p.from, "inner contact swapped"}})
+    {
+        checkNanoPair(dub, q, st, all);
+        if (HasFatalFailure())
+            return;
     }
 }
 
