@@ -291,9 +291,9 @@ TEST(InformedSampling, LowerBoundsAdmitEveryChain)
     }
 }
 
-/// A pair where FixedFinalStateSteering's quartic solver misses the positive root (distance()
-/// throws std::logic_error; the linear coefficient is ~1e-8 of the others): the bound falls back
-/// to 2√r‖Δv‖ and stays below c(τ) = τ + r·E(τ) for every duration τ.
+/// A pair where FixedFinalStateSteering's quartic solver once missed the positive root (the
+/// linear coefficient is ~1e-8 of the others): the bound stays below c(τ) = τ + r·E(τ) for
+/// every duration τ, and below the solver's optimum.
 TEST(InformedSampling, DoubleIntegratorBoundSurvivesAQuarticMiss)
 {
     const auto space = kDoubleIntegrator2.make();
@@ -311,15 +311,11 @@ TEST(InformedSampling, DoubleIntegratorBoundSurvivesAQuarticMiss)
     for (double tau = 0.01; tau < 100.0; tau *= 1.001)
         best = std::min(best, di.steering().costForDuration(va, vb, tau));
     EXPECT_LE(bound, best);
-    // When the solver is fixed, distance() stops throwing and the bound is c* itself.
-    try
-    {
-        EXPECT_LE(bound, space->distance(a.get(), b.get()));
-    }
-    catch (const std::logic_error &e)
-    {
-        std::cout << "[ known    ] FixedFinalStateSteering still misses this root: " << e.what() << "\n";
-    }
+    // The solver finds the root (FixedFinalStateProperty_test's regression pair): the bound is
+    // below c* itself, and c* is the grid's minimum to the grid's resolution.
+    const double exact = space->distance(a.get(), b.get());
+    EXPECT_LE(bound, exact);
+    EXPECT_LE(exact, best);
 }
 
 /// Longer chains a → m₁ → m₂ → m₃ → b with each mₖ near the straight line: the cheapest way

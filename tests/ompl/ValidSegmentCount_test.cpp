@@ -263,7 +263,7 @@ namespace
         }
         ob::State *sa = ours->allocState(), *sb = ours->allocState();
         ob::State *ta = theirs->allocState(), *tb = theirs->allocState();
-        std::size_t checked = 0, unsolvable = 0;
+        std::size_t checked = 0;
         for (double fraction : kFractions)
         {
             ours->setLongestValidSegmentFraction(fraction);
@@ -276,19 +276,9 @@ namespace
                 DoubleIntegratorStateSpace<D>::setVector(sb, b);
                 DoubleIntegratorStateSpace<D>::setVector(ta, a);
                 DoubleIntegratorStateSpace<D>::setVector(tb, b);
-                // FixedFinalStateSteering::solve() throws "the cost quartic has no positive root"
-                // on a few 2-axis near pairs (1e-6 apart): a solver issue outside this test,
-                // counted and skipped here (those motions cannot be checked at all).
-                unsigned int n = 0;
-                try
-                {
-                    n = ours->validSegmentCount(sa, sb);
-                }
-                catch (const std::logic_error &)
-                {
-                    ++unsolvable;
-                    continue;
-                }
+                // Every pair has its optimal connection (solve() never throws for distinct
+                // finite states; FixedFinalStateProperty_test holds it to that).
+                const unsigned int n = ours->validSegmentCount(sa, sb);
                 ASSERT_GE(n, theirs->validSegmentCount(ta, tb))
                     << D << " axes, fraction " << fraction << ", from " << a.transpose() << " to " << b.transpose();
                 ++checked;
@@ -298,10 +288,8 @@ namespace
         ours->freeState(sb);
         theirs->freeState(ta);
         theirs->freeState(tb);
-        std::cout << "[ counts   ] double integrator, " << D << " axes: " << checked << " pairs, " << unsolvable
-                  << " without a solution\n";
+        std::cout << "[ counts   ] double integrator, " << D << " axes: " << checked << " pairs\n";
         EXPECT_GE(checked, 100000u);
-        EXPECT_LE(unsolvable, checked / 100);
     }
 }  // namespace
 
