@@ -37,12 +37,13 @@ namespace
         double deepest{0.0};
     };
 
-    Tally runAll(const ParkingLot &lot, Car car, Variant v, std::uint32_t seed)
+    Tally runAll(const ParkingLot &lot, Car car, Variant v, std::uint32_t seed, double margin = kUserMargin)
     {
         Tally t;
         for (int r = 0; r < kRuns; ++r)
         {
-            const Outcome o = plan(lot, car, v, seed + static_cast<std::uint32_t>(r), Budget{kIterations, 0.0});
+            const Outcome o =
+                plan(lot, car, v, seed + static_cast<std::uint32_t>(r), Budget{kIterations, 0.0}, margin);
             t.solved += o.solved;
             if (o.collides())
             {
@@ -50,7 +51,8 @@ namespace
                 t.deepest = std::max(t.deepest, o.depth());
             }
         }
-        std::cout << "[ swap     ] " << name(car) << ", " << name(v) << ": " << t.colliding << " of " << t.solved
+        std::cout << "[ swap     ] " << name(car) << ", " << name(v) << ", margin " << margin * 100.0
+                  << " cm: " << t.colliding << " of " << t.solved
                   << " solutions collide, deepest " << t.deepest * 100.0 << " cm\n";
         return t;
     }
@@ -73,7 +75,24 @@ namespace
         for (const Tally *t : {&ompl, &ours, &footprint, &continuous})
             EXPECT_GE(t->solved, kRuns / 2) << name(car);
     }
+
+    /// The swap as the issue measured it: a plain overlap checker (no margin) under OMPL's
+    /// DiscreteMotionValidator, OMPL's space against Kinosteer's.
+    void swapCarPlainChecker(Car car)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+        const auto seed = static_cast<std::uint32_t>(test::seed(11));
+        const ParkingLot lot = loadParkingLot(configPath());
+        const Tally ompl = runAll(lot, car, Variant::OmplDiscrete, seed, 0.0);
+        const Tally ours = runAll(lot, car, Variant::OursDiscrete, seed, 0.0);
+        EXPECT_LE(ours.colliding * std::max(ompl.solved, 1), ompl.colliding * std::max(ours.solved, 1))
+            << name(car) << ": the swapped space collides more often than OMPL's";
+        EXPECT_GE(ompl.solved, kRuns / 2) << name(car);
+        EXPECT_GE(ours.solved, kRuns / 2) << name(car);
+    }
 }  // namespace
 
 TEST(DropInRrtStar, DubinsSwapIsNeverLessSafe) { swapCar(Car::Dubins); }
 TEST(DropInRrtStar, ReedsSheppSwapIsNeverLessSafe) { swapCar(Car::ReedsShepp); }
+TEST(DropInRrtStar, DubinsSwapWithAPlainOverlapChecker) { swapCarPlainChecker(Car::Dubins); }
+TEST(DropInRrtStar, ReedsSheppSwapWithAPlainOverlapChecker) { swapCarPlainChecker(Car::ReedsShepp); }
