@@ -43,6 +43,20 @@ if(TARGET kinosteer_benchmark)
   add_test(NAME harness_bad_shard COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@${_tiny}@@--shard@@3/2
            -DEXPECT_RC=2 "-DEXPECT_STDERR=--shard K/N needs 0 <= K < N" -P ${KINOSTEER_CLI_CHECK})
 
+  # The listings the README offers.
+  add_test(NAME harness_list_systems COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@--list-systems
+           -DEXPECT_RC=0 "-DEXPECT_STDOUT=dubins\t.*lqr_double_integrator\t.*reeds_shepp\t.*se2\t.*unicycle_sinusoid\t"
+           -P ${KINOSTEER_CLI_CHECK})
+  add_test(NAME harness_list_keys COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@--list-keys@@dubins
+           -DEXPECT_RC=0 "-DEXPECT_STDOUT=turningradius\t.*symmetric\t" -P ${KINOSTEER_CLI_CHECK})
+  add_test(NAME harness_list_keys_unknown COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@--list-keys@@hovercraft
+           -DEXPECT_RC=1 "-DEXPECT_STDERR=hovercraft" -P ${KINOSTEER_CLI_CHECK})
+  add_test(NAME harness_list_planners COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@--list-planners
+           -DEXPECT_RC=0 "-DEXPECT_STDOUT=bitrrt \\(not in OMPL.app\\)\tgeometric_BiTRRT\\[analytical\\] \\(needs symmetric distance\\)"
+           -P ${KINOSTEER_CLI_CHECK})
+  set_tests_properties(harness_list_systems harness_list_keys harness_list_keys_unknown harness_list_planners PROPERTIES
+    LABELS harness ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+
   # A real run: the log goes through ompl_benchmark_statistics, shards merge into the same
   # database as one run, and the report renders in headless Chromium.
   add_test(NAME harness_end_to_end
