@@ -47,6 +47,12 @@ using namespace kinosteer;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+// OMPL 1.5.2's OrderedInfSampler (RRT* with informed and ordered sampling) never frees the
+// states of its batches: suppressed here, where RRT* runs it; Kinosteer's code has none
+// suppressed. Full stacks are needed to match the suppression.
+extern "C" const char *__lsan_default_suppressions() { return "leak:ompl::base::OrderedInfSampler::createBatch\n"; }
+extern "C" const char *__asan_default_options() { return "fast_unwind_on_malloc=0"; }
+
 namespace
 {
     /// OMPL's samplers derive their seeds from one global seed, effective only before the first
