@@ -19,6 +19,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/lib")
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 # Installed tools and plugins find libkinosteer relative to themselves, wherever the prefix is.
@@ -37,55 +39,46 @@ if(KINOSTEER_SANITIZE)
 endif()
 
 # ---------------------------------------------------------------- library
-# Each area lists its own sources in src/<area>/sources.cmake (KINOSTEER_SOURCES) and the
-# libraries only its sources use (KINOSTEER_PRIVATE_DEPENDENCIES, e.g. FCL for collision).
-set(KINOSTEER_SOURCES "")
-set(KINOSTEER_PRIVATE_DEPENDENCIES "")
-file(GLOB _kinosteer_area_lists CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*/sources.cmake")
-list(SORT _kinosteer_area_lists)
-foreach(_list IN LISTS _kinosteer_area_lists)
-  include("${_list}")
-endforeach()
-
-add_library(kinosteer ${KINOSTEER_SOURCES})
-add_library(kinosteer::kinosteer ALIAS kinosteer)
-target_compile_features(kinosteer PUBLIC cxx_std_17)
-set_target_properties(kinosteer PROPERTIES
-  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
-  POSITION_INDEPENDENT_CODE ON EXPORT_NAME kinosteer)
-target_include_directories(kinosteer PUBLIC
-  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(kinosteer PUBLIC kinosteer::ompl Eigen3::Eigen Boost::headers)
-target_link_libraries(kinosteer PRIVATE ${KINOSTEER_PRIVATE_DEPENDENCIES})
-target_compile_options(kinosteer PRIVATE -Wall -Wextra -Wpedantic)
-
 configure_file(cmake/Version.h.in "${PROJECT_BINARY_DIR}/include/kinosteer/Version.h" @ONLY)
 
 # System plugins: built into one directory of the build tree, installed under lib/kinosteer/plugins.
-include(KinosteerPlugin)
 set(KINOSTEER_BUILD_PLUGIN_DIR "${PROJECT_BINARY_DIR}/plugins")
 set(KINOSTEER_INSTALL_PLUGIN_DIR "${CMAKE_INSTALL_LIBDIR}/kinosteer/plugins")
 set(KINOSTEER_INSTALL_PLUGIN_DIR_ABS "${CMAKE_INSTALL_PREFIX}/${KINOSTEER_INSTALL_PLUGIN_DIR}")
 configure_file(cmake/PluginDirs.h.in "${PROJECT_BINARY_DIR}/private/kinosteer/PluginDirs.h" @ONLY)
-target_include_directories(kinosteer PRIVATE "${PROJECT_BINARY_DIR}/private")
-target_link_libraries(kinosteer PRIVATE ${CMAKE_DL_LIBS})
+
+# The system-plugin API (include/kinosteer/plugin): header-only, on top of collision.
+add_library(kinosteer_plugin INTERFACE)
+add_library(kinosteer::plugin ALIAS kinosteer_plugin)
+set_target_properties(kinosteer_plugin PROPERTIES EXPORT_NAME plugin)
+target_link_libraries(kinosteer_plugin INTERFACE kinosteer_collision)
+
+# The components, bottom to top: src/CMakeLists.txt draws the layout.
+add_subdirectory(src)
+
+# kinosteer::kinosteer: every public component, for programs that want all of it.
+add_library(kinosteer INTERFACE)
+add_library(kinosteer::kinosteer ALIAS kinosteer)
+set_target_properties(kinosteer PROPERTIES EXPORT_NAME kinosteer)
+target_link_libraries(kinosteer INTERFACE kinosteer_steering kinosteer_analysis kinosteer_ompl
+                                          kinosteer_collision kinosteer_plugin)
+
+include(KinosteerPlugin)
 add_subdirectory(plugins)
 
 # ---------------------------------------------------------------- tools
 if(KINOSTEER_BUILD_TOOLS)
   file(GLOB _kinosteer_cli_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/cli/*.cpp")
   add_executable(kinosteer_analyze ${_kinosteer_cli_sources})
-  target_link_libraries(kinosteer_analyze PRIVATE kinosteer::kinosteer)
+  target_link_libraries(kinosteer_analyze PRIVATE kinosteer_harness)
   target_compile_options(kinosteer_analyze PRIVATE -Wall -Wextra)
   install(TARGETS kinosteer_analyze RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   add_executable(kinosteer_benchmark "${PROJECT_SOURCE_DIR}/src/tools/kinosteer_benchmark.cpp")
-  target_link_libraries(kinosteer_benchmark PRIVATE kinosteer::kinosteer)
+  target_link_libraries(kinosteer_benchmark PRIVATE kinosteer_harness)
   add_dependencies(kinosteer_benchmark kinosteer_plugins)
   install(TARGETS kinosteer_benchmark RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   add_executable(kinosteer_report "${PROJECT_SOURCE_DIR}/src/tools/kinosteer_report.cpp")
-  target_link_libraries(kinosteer_report PRIVATE kinosteer::kinosteer)
+  target_link_libraries(kinosteer_report PRIVATE kinosteer_harness)
   install(TARGETS kinosteer_report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   add_executable(kinosteer_demo "${PROJECT_SOURCE_DIR}/src/demo/kinosteer_demo.cpp")
   target_link_libraries(kinosteer_demo PRIVATE kinosteer::kinosteer)
@@ -93,16 +86,21 @@ if(KINOSTEER_BUILD_TOOLS)
 endif()
 
 # ---------------------------------------------------------------- install / package
-install(TARGETS kinosteer EXPORT kinosteerTargets
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/kinosteer DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Public headers only: include/kinosteer/<component>/ and the generated Version.h.
+set(KINOSTEER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kinosteer)
+foreach(_c steering analysis ompl collision plugin)
+  install(TARGETS kinosteer_${_c} EXPORT kinosteer_${_c}Targets
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/kinosteer/${_c} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinosteer)
+  install(EXPORT kinosteer_${_c}Targets NAMESPACE kinosteer:: DESTINATION ${KINOSTEER_CMAKE_DIR})
+endforeach()
+install(TARGETS kinosteer EXPORT kinosteer_allTargets)
+install(EXPORT kinosteer_allTargets NAMESPACE kinosteer:: DESTINATION ${KINOSTEER_CMAKE_DIR})
 install(FILES "${PROJECT_BINARY_DIR}/include/kinosteer/Version.h"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinosteer)
-set(KINOSTEER_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/kinosteer)
-install(EXPORT kinosteerTargets NAMESPACE kinosteer:: DESTINATION ${KINOSTEER_CMAKE_DIR})
 set(KINOSTEER_BUILT_SHARED ${BUILD_SHARED_LIBS})
 configure_package_config_file(cmake/kinosteerConfig.cmake.in
   "${PROJECT_BINARY_DIR}/kinosteerConfig.cmake" INSTALL_DESTINATION ${KINOSTEER_CMAKE_DIR})
@@ -111,6 +109,7 @@ write_basic_package_version_file("${PROJECT_BINARY_DIR}/kinosteerConfigVersion.c
 install(FILES "${PROJECT_BINARY_DIR}/kinosteerConfig.cmake" "${PROJECT_BINARY_DIR}/kinosteerConfigVersion.cmake"
               cmake/KinosteerDependencies.cmake cmake/KinosteerPlugin.cmake
         DESTINATION ${KINOSTEER_CMAKE_DIR})
+include(KinosteerPkgConfig)
 
 # ---------------------------------------------------------------- tests, benchmarks
 if(KINOSTEER_BUILD_TESTS)

@@ -35,9 +35,9 @@
 #include "kinosteer/collision/CollisionChecker.h"
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/collision/PlanarProblem.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
 #include "kinosteer/ompl/MakeSteeringMotionValidator.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 namespace kinosteer::dropin
 {

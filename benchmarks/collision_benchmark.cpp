@@ -25,7 +25,7 @@
 #include "kinosteer/collision/CollisionStateValidityChecker.h"
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/collision/PlanarProblem.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
 
 namespace ob = ompl::base;
 using namespace kinosteer;

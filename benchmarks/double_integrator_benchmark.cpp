@@ -10,10 +10,10 @@
 #include <random>
 #include <vector>
 
-#include "kinosteer/double_integrator/DoubleIntegratorPropagator.h"
-#include "kinosteer/double_integrator/DoubleIntegratorStateSpace.h"
-#include "kinosteer/double_integrator/FixedFinalStateSteering.h"
-#include "kinosteer/double_integrator/LqrDoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DoubleIntegratorPropagator.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/steering/FixedFinalStateSteering.h"
+#include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
 
 using namespace kinosteer;
 

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 namespace ob = ompl::base;
 

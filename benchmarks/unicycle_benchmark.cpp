@@ -13,13 +13,13 @@
 #include <random>
 #include <vector>
 
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/lie/ControlSystems.h"
-#include "kinosteer/lie/LieBracket.h"
-#include "kinosteer/unicycle/UnicycleControlSpace.h"
-#include "kinosteer/unicycle/UnicycleSinusoidPropagator.h"
-#include "kinosteer/unicycle/UnicycleSinusoidStateSpace.h"
-#include "kinosteer/unicycle/UnicycleSinusoidSteering.h"
+#include "kinosteer/steering/Angle.h"
+#include "kinosteer/analysis/ControlSystems.h"
+#include "kinosteer/analysis/LieBracket.h"
+#include "kinosteer/ompl/UnicycleControlSpace.h"
+#include "kinosteer/ompl/UnicycleSinusoidPropagator.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
+#include "kinosteer/steering/UnicycleSinusoidSteering.h"
 
 using namespace kinosteer;
 

@@ -1,21 +1,25 @@
 # Finds Kinosteer's dependencies. Used by the build and installed with the package, so a
 # consumer's find_package(kinosteer) finds the same ones through find_dependency.
+# KINOSTEER_NEED_OMPL (default ON) is turned off by the package config when only the
+# steering and analysis components are asked for: those need Eigen only.
 include(CMakeFindDependencyMacro)
 
 find_dependency(Eigen3 3.3 CONFIG)
-find_dependency(Boost 1.71 COMPONENTS system filesystem serialization)
-# Debian's OMPL 1.5.2 exports variables, not targets: wrap them in one imported target.
-find_dependency(ompl CONFIG)
-if(NOT TARGET kinosteer::ompl)
-  add_library(kinosteer::ompl INTERFACE IMPORTED)
-  set(_kinosteer_ompl_libs "")
-  foreach(_lib IN LISTS OMPL_LIBRARIES)
-    # omplConfig.cmake lists optional libraries by bare name (e.g. "ode"); keep real files only.
-    if(EXISTS "${_lib}")
-      list(APPEND _kinosteer_ompl_libs "${_lib}")
-    endif()
-  endforeach()
-  set_target_properties(kinosteer::ompl PROPERTIES
-    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
-    INTERFACE_LINK_LIBRARIES "${_kinosteer_ompl_libs}")
+if(NOT DEFINED KINOSTEER_NEED_OMPL OR KINOSTEER_NEED_OMPL)
+  find_dependency(Boost 1.71 COMPONENTS system filesystem serialization)
+  # Debian's OMPL 1.5.2 exports variables, not targets: wrap them in one imported target.
+  find_dependency(ompl CONFIG)
+  if(NOT TARGET kinosteer::ompl_upstream)
+    add_library(kinosteer::ompl_upstream INTERFACE IMPORTED)
+    set(_kinosteer_ompl_libs "")
+    foreach(_lib IN LISTS OMPL_LIBRARIES)
+      # omplConfig.cmake lists optional libraries by bare name (e.g. "ode"); keep real files only.
+      if(EXISTS "${_lib}")
+        list(APPEND _kinosteer_ompl_libs "${_lib}")
+      endif()
+    endforeach()
+    set_target_properties(kinosteer::ompl_upstream PROPERTIES
+      INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
+      INTERFACE_LINK_LIBRARIES "${_kinosteer_ompl_libs}")
+  endif()
 endif()

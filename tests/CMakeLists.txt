@@ -25,7 +25,7 @@ endfunction()
 
 add_library(kinosteer_test_support INTERFACE)
 target_include_directories(kinosteer_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(kinosteer_test_support INTERFACE GTest::gtest)
+target_link_libraries(kinosteer_test_support INTERFACE GTest::gtest kinosteer_harness)
 
 # Every area folder with a CMakeLists.txt registers its own tests.
 file(GLOB _kinosteer_test_areas LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")

@@ -3,8 +3,8 @@
 // (speed, curvature) controls.
 
 #include "../CarPlugin.h"
-#include "kinosteer/dubins/DubinsPropagator.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
+#include "kinosteer/ompl/DubinsPropagator.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
 
 namespace kinosteer::plugins
 {

@@ -39,9 +39,9 @@
 #include <string>
 
 #include "kinosteer/collision/PathTraversal.h"
-#include "kinosteer/double_integrator/DoubleIntegratorPropagator.h"
-#include "kinosteer/double_integrator/DoubleIntegratorStateSpace.h"
-#include "kinosteer/double_integrator/LqrDoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DoubleIntegratorPropagator.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
 #include "kinosteer/plugin/SystemPlugin.h"
 
 namespace kinosteer::plugins

@@ -2,8 +2,8 @@
 // connections along (optionally reverse- and cusp-weighted) Reeds–Shepp paths.
 
 #include "../CarPlugin.h"
-#include "kinosteer/reeds_shepp/ReedsSheppPropagator.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppPropagator.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 namespace kinosteer::plugins
 {

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "kinosteer/core/Angle.h"
+#include "kinosteer/steering/Angle.h"
 #include "kinosteer/ompl/SE2SteeringStateSpace.h"
 #include "kinosteer/plugin/SystemPlugin.h"
 

@@ -6,9 +6,9 @@
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/ompl/SteeringMotionValidator.h"
 #include "kinosteer/plugin/SystemPlugin.h"
-#include "kinosteer/unicycle/UnicycleControlSpace.h"
-#include "kinosteer/unicycle/UnicycleSinusoidPropagator.h"
-#include "kinosteer/unicycle/UnicycleSinusoidStateSpace.h"
+#include "kinosteer/ompl/UnicycleControlSpace.h"
+#include "kinosteer/ompl/UnicycleSinusoidPropagator.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 namespace kinosteer::plugins
 {

@@ -14,8 +14,8 @@
 
 #include "Command.h"
 #include "Json.h"
-#include "kinosteer/lie/ControlSystems.h"
-#include "kinosteer/lie/LieBracket.h"
+#include "kinosteer/analysis/ControlSystems.h"
+#include "kinosteer/analysis/LieBracket.h"
 
 namespace kinosteer::cli
 {

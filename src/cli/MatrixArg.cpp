@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "Command.h"
-#include "kinosteer/core/Parse.h"
+#include "detail/Parse.h"
 
 namespace kinosteer::cli
 {

@@ -6,9 +6,9 @@
 
 #include "Command.h"
 #include "Json.h"
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/dubins/DubinsSteering.h"
-#include "kinosteer/reeds_shepp/ReedsSheppSteering.h"
+#include "kinosteer/steering/Angle.h"
+#include "kinosteer/steering/DubinsSteering.h"
+#include "kinosteer/steering/ReedsSheppSteering.h"
 
 namespace kinosteer::cli
 {

@@ -6,8 +6,8 @@
 
 #include "Command.h"
 #include "Json.h"
-#include "kinosteer/double_integrator/FixedFinalStateSteering.h"
-#include "kinosteer/double_integrator/LqrSteering.h"
+#include "kinosteer/steering/FixedFinalStateSteering.h"
+#include "kinosteer/steering/LqrSteering.h"
 
 namespace kinosteer::cli
 {

@@ -11,8 +11,8 @@
 
 #include "Command.h"
 #include "Json.h"
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/unicycle/UnicycleSinusoidSteering.h"
+#include "kinosteer/steering/Angle.h"
+#include "kinosteer/steering/UnicycleSinusoidSteering.h"
 
 namespace kinosteer::cli
 {

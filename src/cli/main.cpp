@@ -8,7 +8,7 @@
 
 #include "Command.h"
 #include "kinosteer/Version.h"
-#include "kinosteer/core/Parse.h"
+#include "detail/Parse.h"
 
 namespace kinosteer::cli
 {

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "kinosteer/dubins/DubinsSteering.h"
-#include "kinosteer/dubins/SymmetricDubinsSteering.h"
-#include "kinosteer/reeds_shepp/ReedsSheppSteering.h"
+#include "kinosteer/steering/DubinsSteering.h"
+#include "kinosteer/steering/SymmetricDubinsSteering.h"
+#include "kinosteer/steering/ReedsSheppSteering.h"
 
 namespace kinosteer::collision
 {

@@ -6,7 +6,7 @@
 #include <optional>
 #include <sstream>
 
-#include "kinosteer/core/Angle.h"
+#include "kinosteer/steering/Angle.h"
 
 namespace kinosteer::collision
 {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "detail/Pose2Fast.h"
+
 namespace kinosteer::collision
 {
     CarPathTraversal::CarPathTraversal(const Pose2 &start, const CarPath &path)
@@ -18,7 +20,7 @@ namespace kinosteer::collision
         {
             segmentStart_[i] = p;
             const double l = path_.segments[i].length;
-            p = advanceArc(p, path_.curvature(i), l);
+            p = detail::advanceArc(p, path_.curvature(i), l);
             cumulative_[i + 1] = cumulative_[i] + std::fabs(l);
         }
     }
@@ -32,7 +34,7 @@ namespace kinosteer::collision
             {
                 const double l = path_.segments[i].length;
                 const double local = std::min(s - cumulative_[i], std::fabs(l));
-                return advanceArc(segmentStart_[i], path_.curvature(i), l < 0.0 ? -local : local);
+                return detail::advanceArc(segmentStart_[i], path_.curvature(i), l < 0.0 ? -local : local);
             }
         }
         return start_;
@@ -72,7 +74,7 @@ namespace kinosteer::collision
     {
         t = std::clamp(t, 0.0, duration_);
         const double dth = omega_ * t;
-        const double chord = v_ * t * sinc(0.5 * dth);
+        const double chord = v_ * t * detail::sinc(0.5 * dth);
         const double dir = start_.theta + 0.5 * dth;
         return Pose2{start_.x + chord * std::cos(dir), start_.y + chord * std::sin(dir), start_.theta + dth};
     }

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "kinosteer/collision/MeshImport.h"
-#include "kinosteer/core/Parse.h"
+#include "detail/Parse.h"
 
 namespace kinosteer::collision
 {

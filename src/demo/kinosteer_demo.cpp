@@ -17,8 +17,8 @@
 #include <string>
 
 #include "kinosteer/Version.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

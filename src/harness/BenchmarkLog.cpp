@@ -1,4 +1,4 @@
-#include "kinosteer/harness/BenchmarkLog.h"
+#include "harness/BenchmarkLog.h"
 
 #include <ompl/base/PlannerStatus.h>
 

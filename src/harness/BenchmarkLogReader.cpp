@@ -1,4 +1,4 @@
-#include "kinosteer/harness/BenchmarkLogReader.h"
+#include "harness/BenchmarkLogReader.h"
 
 #include <cerrno>
 #include <cmath>

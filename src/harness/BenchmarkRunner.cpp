@@ -1,6 +1,6 @@
 // kinosteer_benchmark's engine: config → problem → planners × modes × runs → OMPL log.
 
-#include "kinosteer/harness/BenchmarkRunner.h"
+#include "harness/BenchmarkRunner.h"
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/MaximizeMinClearanceObjective.h>
@@ -51,10 +51,10 @@
 #include "kinosteer/collision/ContinuousControlPropagator.h"
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/collision/PlanarProblem.h"
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/core/Parse.h"
-#include "kinosteer/harness/PlannerConfig.h"
-#include "kinosteer/harness/PluginLoader.h"
+#include "kinosteer/steering/Angle.h"
+#include "detail/Parse.h"
+#include "harness/PlannerConfig.h"
+#include "harness/PluginLoader.h"
 #include "kinosteer/ompl/SteeringInformedSampler.h"
 
 namespace kinosteer::harness

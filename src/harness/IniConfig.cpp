@@ -1,4 +1,4 @@
-#include "kinosteer/harness/IniConfig.h"
+#include "harness/IniConfig.h"
 
 #include <algorithm>
 #include <cctype>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "kinosteer/core/Parse.h"
+#include "detail/Parse.h"
 
 namespace kinosteer::harness
 {

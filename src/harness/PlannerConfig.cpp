@@ -1,6 +1,6 @@
-#include "kinosteer/harness/PlannerConfig.h"
+#include "harness/PlannerConfig.h"
 
-#include "kinosteer/harness/Planners.h"
+#include "harness/Planners.h"
 
 #include <algorithm>
 #include <cctype>

@@ -1,8 +1,8 @@
-#include "kinosteer/harness/Planners.h"
+#include "harness/Planners.h"
 
 #include <cctype>
 
-#include "kinosteer/harness/IniConfig.h"
+#include "harness/IniConfig.h"
 
 #include <ompl/control/planners/est/EST.h>
 #include <ompl/control/planners/kpiece/KPIECE1.h>

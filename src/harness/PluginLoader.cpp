@@ -1,5 +1,5 @@
 #define BOOST_DLL_USE_STD_FS 1
-#include "kinosteer/harness/PluginLoader.h"
+#include "harness/PluginLoader.h"
 
 #include <boost/dll/shared_library.hpp>
 

@@ -1,4 +1,4 @@
-#include "kinosteer/harness/Report.h"
+#include "harness/Report.h"
 
 #include <unistd.h>
 
@@ -16,7 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "kinosteer/harness/BenchmarkLogReader.h"
+#include "harness/BenchmarkLogReader.h"
 
 namespace kinosteer::harness
 {

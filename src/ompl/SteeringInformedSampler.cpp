@@ -13,12 +13,12 @@
 #include <stdexcept>
 #include <utility>
 
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/double_integrator/DoubleIntegratorStateSpace.h"
-#include "kinosteer/double_integrator/LqrDoubleIntegratorStateSpace.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
-#include "kinosteer/unicycle/UnicycleSinusoidStateSpace.h"
+#include "kinosteer/steering/Angle.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 // Derivations of the lower bounds (the table of SteeringInformedSampler.h).
 //

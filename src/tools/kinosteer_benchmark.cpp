@@ -13,10 +13,10 @@
 #include <iostream>
 #include <string>
 
-#include "kinosteer/harness/BenchmarkRunner.h"
-#include "kinosteer/harness/Planners.h"
-#include "kinosteer/harness/PluginLoader.h"
-#include "kinosteer/harness/Report.h"
+#include "harness/BenchmarkRunner.h"
+#include "harness/Planners.h"
+#include "harness/PluginLoader.h"
+#include "harness/Report.h"
 
 using namespace kinosteer::harness;
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "kinosteer/harness/BenchmarkLogReader.h"
-#include "kinosteer/harness/Report.h"
+#include "harness/BenchmarkLogReader.h"
+#include "harness/Report.h"
 
 using namespace kinosteer::harness;
 

@@ -21,8 +21,8 @@
 #include "kinosteer/collision/CarConnector.h"
 #include "kinosteer/collision/CollisionStateValidityChecker.h"
 #include "kinosteer/collision/ContinuousMotionValidator.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 using namespace kinosteer;
 using namespace kinosteer::collision;

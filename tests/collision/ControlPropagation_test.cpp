@@ -24,10 +24,10 @@
 #include "kinosteer/collision/CarConnector.h"
 #include "kinosteer/collision/CollisionStateValidityChecker.h"
 #include "kinosteer/collision/ContinuousControlPropagator.h"
-#include "kinosteer/dubins/DubinsPropagator.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/reeds_shepp/ReedsSheppPropagator.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/DubinsPropagator.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppPropagator.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 using namespace kinosteer;
 using namespace kinosteer::collision;

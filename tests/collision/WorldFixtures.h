@@ -12,7 +12,7 @@
 #include "kinosteer/collision/Footprint.h"
 #include "kinosteer/collision/PathTraversal.h"
 #include "kinosteer/collision/World.h"
-#include "kinosteer/core/Angle.h"
+#include "kinosteer/steering/Angle.h"
 
 namespace kinosteer::test
 {

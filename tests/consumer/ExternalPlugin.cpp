@@ -1,8 +1,8 @@
 // A system plugin written outside the project, built against the installed package: a
 // Dubins car whose turning radius doubles with `wide = 1`. The harness loads it by name.
 #include <kinosteer/collision/PathTraversal.h>
-#include <kinosteer/dubins/DubinsPropagator.h>
-#include <kinosteer/dubins/DubinsStateSpace.h>
+#include <kinosteer/ompl/DubinsPropagator.h>
+#include <kinosteer/ompl/DubinsStateSpace.h>
 #include <kinosteer/plugin/SystemPlugin.h>
 
 class ExternalCar : public kinosteer::plugin::System

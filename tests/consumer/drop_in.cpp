@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "kinosteer/ompl/MakeSteeringMotionValidator.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;

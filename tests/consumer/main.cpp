@@ -10,8 +10,8 @@
 #include <memory>
 
 #include "kinosteer/Version.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 int main()
 {

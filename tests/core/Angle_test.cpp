@@ -3,7 +3,7 @@
 #include <random>
 
 #include "TestSeed.h"
-#include "kinosteer/core/Angle.h"
+#include "kinosteer/steering/Angle.h"
 
 using namespace kinosteer;
 

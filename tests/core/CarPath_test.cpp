@@ -7,7 +7,7 @@
 #include <random>
 
 #include "TestSeed.h"
-#include "kinosteer/core/CarPath.h"
+#include "kinosteer/steering/CarPath.h"
 
 using namespace kinosteer;
 

@@ -5,7 +5,7 @@
 #include <random>
 
 #include "TestSeed.h"
-#include "kinosteer/core/FastMath.h"
+#include "detail/FastMath.h"
 
 using namespace kinosteer;
 

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "kinosteer/core/Parse.h"
+#include "detail/Parse.h"
 
 using kinosteer::parseDouble;
 using kinosteer::ParsedNumber;

@@ -5,8 +5,8 @@
 
 #include "../analysis/MatrixAssert.h"
 #include "TestSeed.h"
-#include "kinosteer/double_integrator/FixedFinalStateSteering.h"
-#include "kinosteer/double_integrator/Quartic.h"
+#include "kinosteer/steering/FixedFinalStateSteering.h"
+#include "kinosteer/steering/Quartic.h"
 
 using namespace kinosteer;
 

@@ -8,9 +8,9 @@
 #include "../analysis/MatrixAssert.h"
 #include "TestSeed.h"
 #include "kinosteer/analysis/Riccati.h"
-#include "kinosteer/double_integrator/DoubleIntegratorPropagator.h"
-#include "kinosteer/double_integrator/LqrDoubleIntegratorStateSpace.h"
-#include "kinosteer/double_integrator/LqrSteering.h"
+#include "kinosteer/ompl/DoubleIntegratorPropagator.h"
+#include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
+#include "kinosteer/steering/LqrSteering.h"
 
 using namespace kinosteer;
 using kinosteer::test::matricesNear;

@@ -14,9 +14,9 @@
 
 #include "../analysis/MatrixAssert.h"
 #include "TestSeed.h"
-#include "kinosteer/double_integrator/DoubleIntegratorPropagator.h"
-#include "kinosteer/double_integrator/DoubleIntegratorStateSpace.h"
-#include "kinosteer/double_integrator/LqrDoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DoubleIntegratorPropagator.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
 
 using namespace kinosteer;
 namespace ob = ompl::base;

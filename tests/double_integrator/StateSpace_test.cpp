@@ -8,7 +8,7 @@
 
 #include "../analysis/MatrixAssert.h"
 #include "TestSeed.h"
-#include "kinosteer/double_integrator/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
 
 using namespace kinosteer;
 namespace ob = ompl::base;

@@ -9,7 +9,7 @@
 
 #include "CarCases.h"
 #include "TestSeed.h"
-#include "kinosteer/dubins/DubinsSteering.h"
+#include "kinosteer/steering/DubinsSteering.h"
 
 using namespace kinosteer;
 

@@ -13,7 +13,7 @@
 #include "CarCases.h"
 #include "OmplIsolation.h"
 #include "TestSeed.h"
-#include "kinosteer/dubins/DubinsSteering.h"
+#include "kinosteer/steering/DubinsSteering.h"
 
 using namespace kinosteer;
 using kinosteer::test::PosePair;

@@ -19,8 +19,8 @@
 #include "OmplIsolation.h"
 #include "TestSeed.h"
 #include "kinosteer/collision/PathTraversal.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/dubins/SymmetricDubinsSteering.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/steering/SymmetricDubinsSteering.h"
 #include "kinosteer/ompl/MakeSteeringMotionValidator.h"
 
 using namespace kinosteer;

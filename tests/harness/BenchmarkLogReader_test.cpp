@@ -9,8 +9,8 @@
 #include <sstream>
 #include <string>
 
-#include "kinosteer/harness/BenchmarkLogReader.h"
-#include "kinosteer/harness/Report.h"
+#include "harness/BenchmarkLogReader.h"
+#include "harness/Report.h"
 
 using namespace kinosteer::harness;
 

@@ -10,7 +10,7 @@
 #include <sstream>
 #include <string>
 
-#include "kinosteer/harness/BenchmarkLog.h"
+#include "harness/BenchmarkLog.h"
 
 using namespace kinosteer::harness;
 

@@ -71,7 +71,7 @@ kinosteer_add_test(harness_BenchmarkLogReader_test SOURCES BenchmarkLogReader_te
 kinosteer_add_test(harness_LqrDoubleIntegratorPlugin_test SOURCES LqrDoubleIntegratorPlugin_test.cpp LABELS harness)
 add_dependencies(harness_LqrDoubleIntegratorPlugin_test kinosteer_system_lqr_double_integrator)
 add_executable(harness_log_roundtrip log_roundtrip.cpp)
-target_link_libraries(harness_log_roundtrip PRIVATE kinosteer::kinosteer)
+target_link_libraries(harness_log_roundtrip PRIVATE kinosteer_harness)
 if(TARGET kinosteer_benchmark AND TARGET kinosteer_report)
   set(_tiny_run "${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_run.log")
   # kinosteer_report on bad input: a clear message naming file:line, exit 1, no output.

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "kinosteer/harness/IniConfig.h"
+#include "harness/IniConfig.h"
 
 using namespace kinosteer::harness;
 

@@ -14,7 +14,7 @@
 #include <random>
 
 #include "TestSeed.h"
-#include "kinosteer/harness/PluginLoader.h"
+#include "harness/PluginLoader.h"
 
 using namespace kinosteer;
 using namespace kinosteer::harness;

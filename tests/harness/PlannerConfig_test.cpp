@@ -1,8 +1,8 @@
 // The [planner] section read by OMPL.app's rules (BenchmarkOptions::readOptions).
 #include <gtest/gtest.h>
 
-#include "kinosteer/harness/PlannerConfig.h"
-#include "kinosteer/harness/Planners.h"
+#include "harness/PlannerConfig.h"
+#include "harness/Planners.h"
 
 using namespace kinosteer::harness;
 

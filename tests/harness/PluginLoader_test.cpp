@@ -4,7 +4,7 @@
 
 #include <cstdlib>
 
-#include "kinosteer/harness/PluginLoader.h"
+#include "harness/PluginLoader.h"
 
 using namespace kinosteer;
 using namespace kinosteer::harness;

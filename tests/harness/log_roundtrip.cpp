@@ -3,7 +3,7 @@
 
 #include <iostream>
 
-#include "kinosteer/harness/BenchmarkLogReader.h"
+#include "harness/BenchmarkLogReader.h"
 
 int main(int argc, char **argv)
 {

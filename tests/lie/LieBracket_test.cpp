@@ -11,9 +11,9 @@
 #include <string>
 
 #include "TestSeed.h"
-#include "kinosteer/lie/ControlSystems.h"
-#include "kinosteer/lie/Dual.h"
-#include "kinosteer/lie/LieBracket.h"
+#include "kinosteer/analysis/ControlSystems.h"
+#include "kinosteer/analysis/Dual.h"
+#include "kinosteer/analysis/LieBracket.h"
 
 using namespace kinosteer::lie;
 

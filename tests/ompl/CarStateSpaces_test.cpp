@@ -28,10 +28,10 @@
 
 #include "CarCases.h"
 #include "TestSeed.h"
-#include "kinosteer/dubins/DubinsPropagator.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/reeds_shepp/ReedsSheppPropagator.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/DubinsPropagator.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppPropagator.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;

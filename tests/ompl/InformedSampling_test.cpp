@@ -36,12 +36,12 @@
 #include <vector>
 
 #include "TestSeed.h"
-#include "kinosteer/double_integrator/DoubleIntegratorStateSpace.h"
-#include "kinosteer/double_integrator/LqrDoubleIntegratorStateSpace.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
 #include "kinosteer/ompl/SteeringInformedSampler.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
-#include "kinosteer/unicycle/UnicycleSinusoidStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 using namespace kinosteer;
 namespace ob = ompl::base;

@@ -12,8 +12,8 @@
 
 #include "CarCases.h"
 #include "TestSeed.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
 namespace
 {

@@ -19,10 +19,10 @@
 
 #include "CarCases.h"
 #include "TestSeed.h"
-#include "kinosteer/double_integrator/DoubleIntegratorStateSpace.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
-#include "kinosteer/unicycle/UnicycleSinusoidStateSpace.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 namespace ob = ompl::base;
 using namespace kinosteer;

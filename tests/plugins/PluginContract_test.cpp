@@ -19,8 +19,8 @@
 #include <random>
 
 #include "TestSeed.h"
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/harness/PluginLoader.h"
+#include "kinosteer/steering/Angle.h"
+#include "harness/PluginLoader.h"
 
 using namespace kinosteer;
 namespace ob = ompl::base;

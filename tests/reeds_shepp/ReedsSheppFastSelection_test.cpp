@@ -9,7 +9,7 @@
 
 #include "CarCases.h"
 #include "TestSeed.h"
-#include "kinosteer/reeds_shepp/ReedsSheppSteering.h"
+#include "kinosteer/steering/ReedsSheppSteering.h"
 
 using namespace kinosteer;
 

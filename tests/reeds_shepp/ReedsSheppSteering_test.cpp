@@ -15,8 +15,8 @@
 
 #include "CarCases.h"
 #include "TestSeed.h"
-#include "kinosteer/dubins/DubinsSteering.h"
-#include "kinosteer/reeds_shepp/ReedsSheppSteering.h"
+#include "kinosteer/steering/DubinsSteering.h"
+#include "kinosteer/steering/ReedsSheppSteering.h"
 
 using namespace kinosteer;
 using kinosteer::test::PosePair;

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/core/CarPath.h"
-#include "kinosteer/core/Pose2.h"
+#include "kinosteer/steering/Angle.h"
+#include "kinosteer/steering/CarPath.h"
+#include "kinosteer/steering/Pose2.h"
 
 namespace kinosteer::test
 {

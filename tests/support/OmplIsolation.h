@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "kinosteer/core/CarPath.h"
+#include "kinosteer/steering/CarPath.h"
 
 namespace kinosteer::test
 {

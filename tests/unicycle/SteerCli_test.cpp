@@ -6,7 +6,7 @@
 #include <string>
 
 #include "RunCommand.h"
-#include "kinosteer/core/Angle.h"
+#include "kinosteer/steering/Angle.h"
 
 using kinosteer::test::hasNonFinite;
 using kinosteer::test::jsonNumber;

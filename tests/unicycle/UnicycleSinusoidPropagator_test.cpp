@@ -22,10 +22,10 @@
 #include <vector>
 
 #include "TestSeed.h"
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/unicycle/UnicycleControlSpace.h"
-#include "kinosteer/unicycle/UnicycleSinusoidPropagator.h"
-#include "kinosteer/unicycle/UnicycleSinusoidStateSpace.h"
+#include "kinosteer/steering/Angle.h"
+#include "kinosteer/ompl/UnicycleControlSpace.h"
+#include "kinosteer/ompl/UnicycleSinusoidPropagator.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 using namespace kinosteer;
 namespace ob = ompl::base;

@@ -16,8 +16,8 @@
 #include <random>
 
 #include "TestSeed.h"
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/unicycle/UnicycleSinusoidStateSpace.h"
+#include "kinosteer/steering/Angle.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 using namespace kinosteer;
 namespace ob = ompl::base;

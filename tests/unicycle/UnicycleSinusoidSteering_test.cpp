@@ -10,9 +10,9 @@
 #include <string>
 
 #include "TestSeed.h"
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/unicycle/ChainedForm.h"
-#include "kinosteer/unicycle/UnicycleSinusoidSteering.h"
+#include "kinosteer/steering/Angle.h"
+#include "kinosteer/steering/ChainedForm.h"
+#include "kinosteer/steering/UnicycleSinusoidSteering.h"
 
 using namespace kinosteer;
 

@@ -9,8 +9,8 @@
 #include <optional>
 
 #include "kinosteer/collision/ContinuousMotionValidator.h"
-#include "kinosteer/dubins/DubinsSteering.h"
-#include "kinosteer/reeds_shepp/ReedsSheppSteering.h"
+#include "kinosteer/steering/DubinsSteering.h"
+#include "kinosteer/steering/ReedsSheppSteering.h"
 
 namespace kinosteer::collision
 {

@@ -45,7 +45,7 @@
 
 #include "kinosteer/collision/Footprint.h"
 #include "kinosteer/collision/World.h"
-#include "kinosteer/core/Pose2.h"
+#include "kinosteer/steering/Pose2.h"
 
 namespace kinosteer::collision
 {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "kinosteer/core/Pose2.h"
+#include "kinosteer/steering/Pose2.h"
 
 namespace kinosteer::collision
 {

@@ -27,8 +27,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "kinosteer/core/CarPath.h"
-#include "kinosteer/core/Pose2.h"
+#include "kinosteer/steering/CarPath.h"
+#include "kinosteer/steering/Pose2.h"
 
 namespace kinosteer::collision
 {

@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "kinosteer/core/CarPath.h"
+#include "kinosteer/steering/CarPath.h"
 #include "kinosteer/ompl/SE2SteeringStateSpace.h"
 #include "kinosteer/ompl/SteeringStatePropagator.h"
 

@@ -14,9 +14,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "kinosteer/dubins/DubinsSteering.h"
-#include "kinosteer/reeds_shepp/ReedsSheppSteering.h"
-#include "kinosteer/unicycle/UnicycleSinusoidSteering.h"
+#include "kinosteer/steering/DubinsSteering.h"
+#include "kinosteer/steering/ReedsSheppSteering.h"
+#include "kinosteer/steering/UnicycleSinusoidSteering.h"
 
 namespace kinosteer
 {

@@ -17,11 +17,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "kinosteer/double_integrator/DoubleIntegratorStateSpace.h"
-#include "kinosteer/dubins/DubinsStateSpace.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
 #include "kinosteer/ompl/SteeringMotionValidator.h"
-#include "kinosteer/reeds_shepp/ReedsSheppStateSpace.h"
-#include "kinosteer/unicycle/UnicycleSinusoidStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 namespace kinosteer
 {

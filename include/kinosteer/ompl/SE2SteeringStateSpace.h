@@ -29,8 +29,8 @@
 #include <type_traits>
 #include <utility>
 
-#include "kinosteer/core/Angle.h"
-#include "kinosteer/core/Pose2.h"
+#include "kinosteer/steering/Angle.h"
+#include "kinosteer/steering/Pose2.h"
 
 namespace kinosteer
 {

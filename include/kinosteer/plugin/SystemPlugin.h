@@ -31,7 +31,7 @@
 
 #include "kinosteer/collision/CollisionChecker.h"
 #include "kinosteer/collision/PathTraversal.h"
-#include "kinosteer/core/Pose2.h"
+#include "kinosteer/steering/Pose2.h"
 
 namespace kinosteer::plugin
 {

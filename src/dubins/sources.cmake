@@ -1,3 +1,0 @@
-list(APPEND KINOSTEER_SOURCES
-  ${CMAKE_CURRENT_LIST_DIR}/DubinsStateSpace.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/DubinsSteering.cpp)
