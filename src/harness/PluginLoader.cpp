@@ -6,7 +6,9 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -71,12 +73,23 @@ namespace kinosteer::harness
             lib->load(p, boost::dll::load_mode::rtld_lazy | boost::dll::load_mode::rtld_local, lec);
             if (lec)
                 throw PluginError("cannot load plugin " + p.string() + ": " + lec.message());
-            if (!lib->has("kinosteer_plugin_abi") || !lib->has("kinosteer_plugin_create"))
+            if (!lib->has("kinosteer_plugin_create"))
                 throw PluginError(p.string() + " is not a Kinosteer system plugin (no KINOSTEER_SYSTEM_PLUGIN export)");
-            const int abi = lib->get<int()>("kinosteer_plugin_abi")();
-            if (abi != plugin::kPluginAbi)
-                throw PluginError(p.string() + " was built for plugin ABI " + std::to_string(abi) + ", this harness has " +
-                                  std::to_string(plugin::kPluginAbi) + ": rebuild the plugin");
+            if (!lib->has("kinosteer_plugin_descriptor"))
+            {
+                const std::string abi = lib->has("kinosteer_plugin_abi")
+                                            ? std::to_string(lib->get<int()>("kinosteer_plugin_abi")())
+                                            : std::string("unknown");
+                throw PluginError(p.string() + " has no build descriptor: it was built for plugin ABI " + abi +
+                                  ", this harness has plugin ABI " + std::to_string(plugin::kPluginAbi) +
+                                  ": rebuild the plugin against this Kinosteer");
+            }
+            const plugin::PluginDescriptor *theirs =
+                lib->get<const plugin::PluginDescriptor *()>("kinosteer_plugin_descriptor")();
+            const std::string mismatch = describeMismatch(theirs, thisBuildDescriptor());
+            if (!mismatch.empty())
+                throw PluginError(p.string() + " was built differently from this harness:" + mismatch +
+                                  "\nrebuild the plugin against this Kinosteer and OMPL");
             auto loaded = std::make_shared<LoadedSystem>();
             plugin::System *sys = lib->get<plugin::System *()>("kinosteer_plugin_create")();
             // The system is destroyed before the module is unloaded: the deleter holds the library.
@@ -96,6 +109,64 @@ namespace kinosteer::harness
                 msg += " " + n;
         }
         throw PluginError(msg);
+    }
+
+    plugin::PluginDescriptor thisBuildDescriptor()
+    {
+        return plugin::makeDescriptor<plugin::SystemSetup, plugin::KeyDoc>();
+    }
+
+    std::string describeMismatch(const plugin::PluginDescriptor *plugin, const plugin::PluginDescriptor &harness)
+    {
+        if (plugin == nullptr)
+            return "\n  descriptor: the plugin returned none";
+        if (plugin->magic != plugin::kDescriptorMagic)
+            return "\n  descriptor: not a Kinosteer plugin descriptor (magic " + std::to_string(plugin->magic) + ")";
+        std::string out;
+        const auto line = [&out](const std::string &what, const std::string &theirs, const std::string &ours) {
+            if (theirs != ours)
+                out += "\n  " + what + ": plugin " + theirs + ", harness " + ours;
+        };
+        // Only the fields the plugin's descriptor has are read (descriptors only grow).
+        const auto has = [plugin](std::size_t offset) { return offset < plugin->size; };
+        const auto text = [](const char *field, std::size_t n) { return std::string(field, strnlen(field, n)); };
+        line("plugin ABI", std::to_string(plugin->abi), std::to_string(harness.abi));
+        if (plugin->size < sizeof(plugin::PluginDescriptor))
+            line("descriptor size", std::to_string(plugin->size), std::to_string(harness.size));
+#define KINOSTEER_FIELD_OFFSET(field) offsetof(plugin::PluginDescriptor, field)
+        if (has(KINOSTEER_FIELD_OFFSET(kinosteerVersion)))
+            line("Kinosteer version", text(plugin->kinosteerVersion, sizeof plugin->kinosteerVersion),
+                 text(harness.kinosteerVersion, sizeof harness.kinosteerVersion));
+        if (has(KINOSTEER_FIELD_OFFSET(omplVersion)))
+            line("OMPL version", text(plugin->omplVersion, sizeof plugin->omplVersion),
+                 text(harness.omplVersion, sizeof harness.omplVersion));
+        if (has(KINOSTEER_FIELD_OFFSET(compilerFamily)) &&
+            text(plugin->compilerFamily, sizeof plugin->compilerFamily) !=
+                text(harness.compilerFamily, sizeof harness.compilerFamily))
+            line("compiler", text(plugin->compiler, sizeof plugin->compiler),
+                 text(harness.compiler, sizeof harness.compiler));
+        const std::pair<const char *, std::size_t> sizes[] = {
+            {"C++ string ABI (_GLIBCXX_USE_CXX11_ABI)", KINOSTEER_FIELD_OFFSET(cxx11StringAbi)},
+            {"sizeof(void *)", KINOSTEER_FIELD_OFFSET(sizeofPointer)},
+            {"sizeof(std::string)", KINOSTEER_FIELD_OFFSET(sizeofString)},
+            {"sizeof(std::function)", KINOSTEER_FIELD_OFFSET(sizeofFunction)},
+            {"sizeof(std::shared_ptr)", KINOSTEER_FIELD_OFFSET(sizeofSharedPtr)},
+            {"sizeof(std::vector)", KINOSTEER_FIELD_OFFSET(sizeofVector)},
+            {"sizeof(Pose2)", KINOSTEER_FIELD_OFFSET(sizeofPose2)},
+            {"sizeof(SystemSetup)", KINOSTEER_FIELD_OFFSET(sizeofSystemSetup)},
+            {"sizeof(KeyDoc)", KINOSTEER_FIELD_OFFSET(sizeofKeyDoc)},
+        };
+#undef KINOSTEER_FIELD_OFFSET
+        for (const auto &[what, offset] : sizes)
+        {
+            if (!has(offset))
+                continue;
+            std::uint32_t theirs, ours;
+            std::memcpy(&theirs, reinterpret_cast<const char *>(plugin) + offset, sizeof theirs);
+            std::memcpy(&ours, reinterpret_cast<const char *>(&harness) + offset, sizeof ours);
+            line(what, std::to_string(theirs), std::to_string(ours));
+        }
+        return out;
     }
 
     std::vector<std::string> PluginLoader::available() const

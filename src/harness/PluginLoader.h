@@ -34,6 +34,14 @@ namespace kinosteer::harness
         std::string path_;
     };
 
+    /// The descriptor of this harness's own build (what plugins are compared with).
+    plugin::PluginDescriptor thisBuildDescriptor();
+
+    /// Every difference between a plugin's descriptor and the harness's, one
+    /// "\n  FIELD: plugin X, harness Y" line each; empty when they match. Reads only the
+    /// fields @p plugin has (its `size`), so a descriptor from an older header is safe.
+    std::string describeMismatch(const plugin::PluginDescriptor *plugin, const plugin::PluginDescriptor &harness);
+
     class PluginLoader
     {
     public:

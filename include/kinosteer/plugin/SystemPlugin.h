@@ -31,12 +31,11 @@
 
 #include "kinosteer/collision/CollisionChecker.h"
 #include "kinosteer/collision/PathTraversal.h"
+#include "kinosteer/plugin/PluginDescriptor.h"
 #include "kinosteer/steering/Pose2.h"
 
 namespace kinosteer::plugin
 {
-    /// Bumped whenever this header changes incompatibly; the loader refuses other versions.
-    inline constexpr int kPluginAbi = 3;
 
     /// Typed read access to the config keys of the [problem] section for a plugin. Every
     /// key read counts as used; errors name the config file, line and key.
@@ -190,7 +189,14 @@ namespace kinosteer::plugin
     };
 }  // namespace kinosteer::plugin
 
-/// Exports @p SystemClass from a plugin module.
+/// Exports @p SystemClass from a plugin module, with the descriptor of the build (see
+/// PluginDescriptor.h) that the loader checks before it calls the factory.
 #define KINOSTEER_SYSTEM_PLUGIN(SystemClass)                                                                   \
+    extern "C" BOOST_SYMBOL_EXPORT const ::kinosteer::plugin::PluginDescriptor *kinosteer_plugin_descriptor()   \
+    {                                                                                                          \
+        static constexpr ::kinosteer::plugin::PluginDescriptor d =                                             \
+            ::kinosteer::plugin::makeDescriptor<::kinosteer::plugin::SystemSetup, ::kinosteer::plugin::KeyDoc>(); \
+        return &d;                                                                                             \
+    }                                                                                                          \
     extern "C" BOOST_SYMBOL_EXPORT int kinosteer_plugin_abi() { return ::kinosteer::plugin::kPluginAbi; }    \
     extern "C" BOOST_SYMBOL_EXPORT ::kinosteer::plugin::System *kinosteer_plugin_create() { return new SystemClass(); }
