@@ -1,6 +1,8 @@
 # pkg-config files, one a component (kinosteer-<component>.pc) and kinosteer.pc for all:
 #   pkg-config --cflags --libs kinosteer-ompl
 set(_kinosteer_pc_dir "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+# The .pc files find the prefix relative to themselves, so an installed tree can move.
+file(RELATIVE_PATH KINOSTEER_PC_UP "/root/${_kinosteer_pc_dir}" "/root")
 # component  requires (pkg-config names)      private requires      libraries
 set(_kinosteer_pc_analysis_requires "eigen3")
 set(_kinosteer_pc_analysis_libs "-lkinosteer_analysis")
