@@ -73,6 +73,8 @@ namespace kinosteer::analysis
     /// The PBH test: (A, B) is controllable iff rank [λI − A, B] = n for every eigenvalue λ
     /// of A; stabilizable iff this holds for every λ with Re λ ≥ −@p stabilityMargin.
     /// Ranks use the same relative tolerance as kalmanRank().
+    /// @param A n×n state matrix.
+    /// @param B n×m input matrix.
     /// @param stabilityMargin modes with real part above −margin count as not stable (s⁻¹).
     /// @throws std::invalid_argument on the same conditions as kalmanRank().
     PbhResult pbhTest(const Eigen::MatrixXd &A, const Eigen::MatrixXd &B, double stabilityMargin = 0.0);

@@ -73,14 +73,15 @@ namespace kinosteer::analysis
         Eigen::MatrixXd K;          ///< R⁻¹BᵀP, m×n: the LQR gain, u = −Kx
         double residual{0.0};       ///< ‖AᵀP + PA − PBR⁻¹BᵀP + Q‖_F (extended precision)
         double relativeResidual{0.0};  ///< residual / ‖P‖_F (0 when P = 0)
-        int signIterations{0};
-        int newtonIterations{0};
+        int signIterations{0};      ///< matrix-sign iterations taken
+        int newtonIterations{0};    ///< Newton–Kleinman refinement steps taken
     };
 
     /// Solves the CARE for the stabilizing P (A − BK Hurwitz).
     /// @param A n×n state matrix (s⁻¹), @param B n×m input matrix,
     /// @param Q n×n symmetric positive semidefinite state weight,
     /// @param R m×m symmetric positive definite input weight.
+    /// @param options iteration limits and tolerances.
     /// @throws CareError (an std::invalid_argument) naming the failed check: sizes
     ///         ("B must have n rows …"), non-finite input, Q not symmetric/PSD, R not
     ///         symmetric/positive definite ("R must be positive definite …"), (A, B) not
