@@ -11,6 +11,8 @@ jobs="${KINOSTEER_JOBS:-$(nproc)}"
 echo "== release build and tests"
 cmake -S "$root" -B "$root/build" -DCMAKE_BUILD_TYPE=Release
 cmake --build "$root/build" -j "$jobs"
+echo "== API reference (Doxygen, warnings are errors)"
+cmake --build "$root/build" --target docs
 (cd "$root/build" && ctest --output-on-failure -j "$jobs")
 
 if [ "${KINOSTEER_SKIP_SANITIZE:-0}" != "1" ]; then
