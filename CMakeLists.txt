@@ -101,6 +101,7 @@ install(TARGETS kinosteer EXPORT kinosteer_allTargets)
 install(EXPORT kinosteer_allTargets NAMESPACE kinosteer:: DESTINATION ${KINOSTEER_CMAKE_DIR})
 install(FILES "${PROJECT_BINARY_DIR}/include/kinosteer/Version.h"
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinosteer)
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/kinosteer)
 set(KINOSTEER_BUILT_SHARED ${BUILD_SHARED_LIBS})
 configure_package_config_file(cmake/kinosteerConfig.cmake.in
   "${PROJECT_BINARY_DIR}/kinosteerConfig.cmake" INSTALL_DESTINATION ${KINOSTEER_CMAKE_DIR})
@@ -118,4 +119,18 @@ if(KINOSTEER_BUILD_TESTS)
 endif()
 if(KINOSTEER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+# ---------------------------------------------------------------- API reference
+# `cmake --build BUILD --target docs`: Doxygen over the public headers, warnings are errors.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(KINOSTEER_DOCS_OUTPUT "${PROJECT_BINARY_DIR}/docs")
+  configure_file(docs/Doxyfile.in "${PROJECT_BINARY_DIR}/docs/Doxyfile" @ONLY)
+  add_custom_target(docs
+    COMMAND ${CMAKE_COMMAND} -E remove -f "${KINOSTEER_DOCS_OUTPUT}/warnings.log"
+    COMMAND Doxygen::doxygen "${PROJECT_BINARY_DIR}/docs/Doxyfile"
+    WORKING_DIRECTORY "${PROJECT_BINARY_DIR}"
+    COMMENT "API reference (Doxygen) in ${KINOSTEER_DOCS_OUTPUT}/html"
+    VERBATIM)
 endif()
