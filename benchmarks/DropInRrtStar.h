@@ -35,6 +35,7 @@
 #include "kinosteer/collision/CollisionChecker.h"
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/collision/PlanarProblem.h"
+#include "harness/ProblemBuilder.h"
 #include "kinosteer/ompl/DubinsStateSpace.h"
 #include "kinosteer/ompl/MakeSteeringMotionValidator.h"
 #include "kinosteer/ompl/ReedsSheppStateSpace.h"
@@ -112,7 +113,7 @@ namespace kinosteer::dropin
     inline ParkingLot loadParkingLot(const std::string &configPath)
     {
         ParkingLot lot;
-        lot.problem = collision::readPlanarProblem(configPath);
+        lot.problem = harness::readPlanarProblem(configPath);
         if (!lot.problem.bounds)
             throw std::invalid_argument(configPath + ": the problem has no volume");
         const auto resolver = lot.problem.resolver();

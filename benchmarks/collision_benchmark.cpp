@@ -25,6 +25,7 @@
 #include "kinosteer/collision/CollisionStateValidityChecker.h"
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/collision/PlanarProblem.h"
+#include "harness/ProblemBuilder.h"
 #include "kinosteer/ompl/DubinsStateSpace.h"
 
 namespace ob = ompl::base;
@@ -162,7 +163,7 @@ namespace
             {
                 cfg = "/work/shared/data/omplapp/Maze_planar.cfg";
             }
-            const PlanarProblem p = readPlanarProblem(cfg);
+            const PlanarProblem p = kinosteer::harness::readPlanarProblem(cfg);
             const ResourceResolver r = p.resolver();
             sc.checker = std::make_shared<CollisionChecker>(loadWorld(p, r), loadFootprint(p, r));
             std::mt19937_64 rng(4343);

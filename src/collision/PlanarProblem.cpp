@@ -1,22 +1,13 @@
+// The geometry of a planar problem from its already parsed [problem] keys; its world and robot.
+
 #include "kinosteer/collision/PlanarProblem.h"
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace kinosteer::collision
 {
     namespace
     {
-        std::string trim(const std::string &s)
-        {
-            const auto b = s.find_first_not_of(" \t\r\n");
-            if (b == std::string::npos)
-                return {};
-            const auto e = s.find_last_not_of(" \t\r\n");
-            return s.substr(b, e - b + 1);
-        }
-
         double number(const std::map<std::string, std::string> &keys, const std::string &key,
                       const std::string &source)
         {
@@ -48,32 +39,6 @@ namespace kinosteer::collision
         return ResourceResolver::forConfig(configPath, std::move(extra));
     }
 
-    PlanarProblem parsePlanarProblem(const std::string &text, const std::string &source)
-    {
-        std::map<std::string, std::string> keys;
-        std::istringstream in(text);
-        std::string line, section;
-        while (std::getline(in, line))
-        {
-            // '#' starts a comment anywhere on a line (Boost.Program_options, as OMPL.app).
-            line = trim(line.substr(0, line.find('#')));
-            if (line.empty() || line[0] == ';')
-                continue;
-            if (line.front() == '[' && line.back() == ']')
-            {
-                section = trim(line.substr(1, line.size() - 2));
-                continue;
-            }
-            if (section != "problem")
-                continue;
-            const auto eq = line.find('=');
-            if (eq == std::string::npos)
-                continue;
-            keys[trim(line.substr(0, eq))] = trim(line.substr(eq + 1));
-        }
-        return planarProblemFromKeys(std::move(keys), "", source);
-    }
-
     PlanarProblem planarProblemFromKeys(std::map<std::string, std::string> keys, const std::string &configPath,
                                         const std::string &source)
     {
@@ -99,18 +64,6 @@ namespace kinosteer::collision
         }
         else if (present != 0)
             throw std::invalid_argument(source + ": volume.min/max.x/y must be given all four or not at all");
-        return p;
-    }
-
-    PlanarProblem readPlanarProblem(const std::string &path)
-    {
-        std::ifstream in(path);
-        if (!in)
-            throw ResourceNotFoundError("config '" + path + "' cannot be opened for reading");
-        std::stringstream ss;
-        ss << in.rdbuf();
-        PlanarProblem p = parsePlanarProblem(ss.str(), path);
-        p.configPath = path;
         return p;
     }
 

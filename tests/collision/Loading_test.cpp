@@ -14,9 +14,14 @@
 #include "kinosteer/collision/PlanarProblem.h"
 #include "kinosteer/collision/ResourceResolver.h"
 #include "kinosteer/collision/World.h"
+#include "harness/IniConfig.h"
+#include "harness/ProblemBuilder.h"
 
 using namespace kinosteer;
 using namespace kinosteer::collision;
+using kinosteer::harness::ConfigError;
+using kinosteer::harness::IniConfig;
+using kinosteer::harness::readPlanarProblem;
 
 namespace
 {
@@ -286,11 +291,17 @@ TEST(Config, EmbeddedWorldAndFootprint)
     EXPECT_TRUE(checker.isValid(p.start));
     EXPECT_TRUE(checker.isValid(p.goal));
     EXPECT_FALSE(checker.isValid(Pose2{0.0, 0.0, 0.0}));
-    // bad numbers name the file and the key
-    const std::string msg =
-        messageOf<std::invalid_argument>([] { parsePlanarProblem("[problem]\nstart.x = 1\nstart.y = abc\n", "c.cfg"); });
-    EXPECT_TRUE(contains(msg, "c.cfg")) << msg;
+    // bad numbers name the file, the line and the key (the harness's one ini parser reads configs)
+    const std::string msg = messageOf<ConfigError>(
+        [] { readPlanarProblem(IniConfig::parse("[problem]\nstart.x = 1\nstart.y = abc\n", "c.cfg")); });
+    EXPECT_TRUE(contains(msg, "c.cfg:3")) << msg;
     EXPECT_TRUE(contains(msg, "start.y")) << msg;
-    EXPECT_THROW(parsePlanarProblem("[problem]\nstart.x=1\nstart.y=1\nstart.theta=nan\n", "c"), std::invalid_argument);
+    EXPECT_THROW(readPlanarProblem(IniConfig::parse("[problem]\nstart.x=1\nstart.y=1\nstart.theta=nan\n", "c")),
+                 ConfigError);
+    // a missing start or goal key is named too
+    const std::string missing = messageOf<ConfigError>(
+        [] { readPlanarProblem(IniConfig::parse("[problem]\nstart.x=1\nstart.y=1\n", "m.cfg")); });
+    EXPECT_TRUE(contains(missing, "m.cfg")) << missing;
+    EXPECT_TRUE(contains(missing, "start.theta")) << missing;
     EXPECT_THROW(readPlanarProblem(dataDir() + "/missing.cfg"), ResourceNotFoundError);
 }

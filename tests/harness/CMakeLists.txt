@@ -3,6 +3,11 @@ kinosteer_add_test(harness_PlannerConfig_test SOURCES PlannerConfig_test.cpp)
 kinosteer_add_test(harness_BenchmarkLog_test SOURCES BenchmarkLog_test.cpp)
 kinosteer_add_test(harness_PluginLoader_test SOURCES PluginLoader_test.cpp)
 add_dependencies(harness_PluginLoader_test kinosteer_system_dubins kinosteer_system_reeds_shepp)
+# The harness in parts: the run record's wire form, the process pool, one run in process.
+kinosteer_add_test(harness_RunRecord_test SOURCES RunRecord_test.cpp LABELS harness)
+kinosteer_add_test(harness_ProcessPool_test SOURCES ProcessPool_test.cpp LABELS harness)
+kinosteer_add_test(harness_RunExecutor_test SOURCES RunExecutor_test.cpp LABELS harness)
+add_dependencies(harness_RunExecutor_test kinosteer_system_dubins)
 
 # kinosteer_benchmark on bad input: a clear message naming file:line or key, exit 1, no output.
 set(_tiny "${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.cfg")

@@ -1,7 +1,9 @@
 #pragma once
 /// @file PlanarProblem.h
-/// The geometry of an OMPL.app-style planar problem: the [problem] section of a .cfg file
-/// (ini format of OMPL.app's ompl_benchmark) and loading its world and robot.
+/// The geometry of an OMPL.app-style planar problem: the keys of the [problem] section of a
+/// .cfg file (ini format of OMPL.app's ompl_benchmark), and loading its world and robot.
+/// This component parses no files: a config reader (the benchmark harness's one ini
+/// parser, whose errors name FILE:LINE) hands it the parsed keys.
 ///
 /// Keys read (others are kept in `keys`):
 /// @code
@@ -39,22 +41,14 @@ namespace kinosteer::collision
         ResourceResolver resolver(std::vector<std::string> extra = {}) const;
     };
 
-    /// Parses the [problem] section of config text. @p source names it in messages.
-    /// @throws std::invalid_argument naming @p source and the key for a missing start/goal key,
-    ///         a value that is not a finite number, or invalid bounds.
-    PlanarProblem parsePlanarProblem(const std::string &text, const std::string &source = "<config>");
-
     /// The problem of already parsed [problem] keys (a config reader that knows the lines of
     /// its keys checks their numbers first, so that its messages can name them).
     /// @param configPath the config file (its folder resolves meshes), or "".
     /// @param source names the keys in messages.
-    /// @throws std::invalid_argument as parsePlanarProblem.
+    /// @throws std::invalid_argument naming @p source and the key for a missing start/goal key,
+    ///         a value that is not a finite number, or invalid bounds.
     PlanarProblem planarProblemFromKeys(std::map<std::string, std::string> keys, const std::string &configPath,
                                         const std::string &source);
-
-    /// Reads and parses a config file.
-    /// @throws ResourceNotFoundError naming the path if it cannot be read; see parsePlanarProblem.
-    PlanarProblem readPlanarProblem(const std::string &path);
 
     /// The problem's world (`world` or `world.primitives`), with the problem's bounds if it
     /// has them. @throws std::invalid_argument if neither key is present; ResourceNotFoundError

@@ -1,0 +1,166 @@
+// Child processes: fork, limits, a pipe back, poll over all of them, reap.
+
+#include "harness/ProcessPool.h"
+
+#include <poll.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstring>
+#include <iostream>
+#include <system_error>
+#include <vector>
+
+namespace kinosteer::harness
+{
+    namespace
+    {
+        using Clock = std::chrono::steady_clock;
+
+        struct Child
+        {
+            pid_t pid;
+            int fd;
+            std::size_t task;
+            std::string bytes;
+            Clock::time_point started;
+        };
+
+        /// Writes all of @p bytes (retrying short writes and interrupts); false on failure.
+        bool writeAll(int fd, const std::string &bytes)
+        {
+            std::size_t done = 0;
+            while (done < bytes.size())
+            {
+                const ssize_t w = ::write(fd, bytes.data() + done, bytes.size() - done);
+                if (w < 0 && errno == EINTR)
+                    continue;
+                if (w <= 0)
+                    return false;
+                done += static_cast<std::size_t>(w);
+            }
+            return true;
+        }
+
+        /// The child's side: limits, the task, its bytes down the pipe, _exit.
+        [[noreturn]] void childMain(int fd, std::size_t index, const ProcessLimits &limits, const ChildTask &task)
+        {
+            if (limits.memoryMB > 0)
+            {
+                struct rlimit rl;
+                rl.rlim_cur = rl.rlim_max = static_cast<rlim_t>(limits.memoryMB * 1024.0 * 1024.0);
+                setrlimit(RLIMIT_AS, &rl);
+            }
+            int code = 3;
+            try
+            {
+                code = writeAll(fd, task(index)) ? 0 : 4;
+            }
+            catch (...)
+            {
+            }
+            close(fd);
+            _exit(code);
+        }
+
+        Child spawn(std::size_t index, const ProcessLimits &limits, const ChildTask &task)
+        {
+            int fds[2];
+            if (pipe(fds) != 0)
+                throw std::system_error(errno, std::generic_category(), "pipe");
+            std::cout.flush();
+            std::cerr.flush();
+            const pid_t pid = fork();
+            if (pid < 0)
+            {
+                const int err = errno;
+                close(fds[0]);
+                close(fds[1]);
+                throw std::system_error(err, std::generic_category(), "fork");
+            }
+            if (pid == 0)
+            {
+                close(fds[0]);
+                childMain(fds[1], index, limits, task);
+            }
+            close(fds[1]);
+            return Child{pid, fds[0], index, std::string(), Clock::now()};
+        }
+
+        ChildOutcome reap(Child &c, bool killed)
+        {
+            close(c.fd);
+            int status = 0;
+            while (waitpid(c.pid, &status, 0) < 0 && errno == EINTR)
+            {
+            }
+            ChildOutcome o;
+            o.task = c.task;
+            o.bytes = std::move(c.bytes);
+            o.killed = killed;
+            o.exited = WIFEXITED(status);
+            o.exitCode = o.exited ? WEXITSTATUS(status) : 0;
+            o.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+            o.wallTime = std::chrono::duration<double>(Clock::now() - c.started).count();
+            return o;
+        }
+    }  // namespace
+
+    std::string ChildOutcome::describe() const
+    {
+        if (killed)
+            return "was killed after its time limit";
+        if (signal != 0)
+            return std::string("died of signal ") + strsignal(signal);
+        return "exited with code " + std::to_string(exitCode);
+    }
+
+    void runInChildren(std::size_t count, const ProcessLimits &limits, const ChildTask &task, const ChildDone &done)
+    {
+        std::vector<Child> running;
+        std::size_t next = 0;
+        const std::size_t jobs = limits.jobs > 0 ? limits.jobs : 1;
+        while (next < count || !running.empty())
+        {
+            while (next < count && running.size() < jobs)
+                running.push_back(spawn(next++, limits, task));
+            // Wait for output from any child at once (a child that finishes is reaped at
+            // once, whichever it is); stop children past their time.
+            std::vector<pollfd> fds(running.size());
+            for (std::size_t i = 0; i < running.size(); ++i)
+                fds[i] = pollfd{running[i].fd, POLLIN, 0};
+            poll(fds.data(), fds.size(), 20);
+            std::vector<bool> closed(running.size(), false), killed(running.size(), false);
+            for (std::size_t i = 0; i < running.size(); ++i)
+            {
+                Child &c = running[i];
+                if (fds[i].revents & (POLLIN | POLLHUP | POLLERR))
+                {
+                    char buf[65536];
+                    const ssize_t n = read(c.fd, buf, sizeof buf);
+                    if (n > 0)
+                        c.bytes.append(buf, static_cast<std::size_t>(n));
+                    else if (!(n < 0 && errno == EINTR))
+                        closed[i] = true;
+                }
+                const double age = std::chrono::duration<double>(Clock::now() - c.started).count();
+                if (!closed[i] && limits.killAfterSeconds > 0 && age > limits.killAfterSeconds)
+                {
+                    kill(c.pid, SIGKILL);
+                    closed[i] = killed[i] = true;
+                }
+            }
+            for (std::size_t i = running.size(); i-- > 0;)
+                if (closed[i])
+                {
+                    ChildOutcome o = reap(running[i], killed[i]);
+                    running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+                    done(std::move(o));
+                }
+        }
+    }
+}  // namespace kinosteer::harness

@@ -1,0 +1,173 @@
+// Run records → the OMPL log experiment, the report's paths, the saved paths.
+
+#include "harness/ResultCollector.h"
+
+#include <ompl/base/PlannerStatus.h>
+#include <ompl/tools/benchmark/MachineSpecs.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <optional>
+#include <sstream>
+
+#include "kinosteer/Version.h"
+#include "harness/RunSupport.h"
+
+namespace kinosteer::harness
+{
+    unsigned long runSeed(unsigned long base, const std::string &label, unsigned int run)
+    {
+        // FNV-1a over the label, mixed with the base seed and the run.
+        std::uint64_t h = 1469598103934665603ull ^ base;
+        for (char c : label)
+            h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+        h = (h ^ run) * 1099511628211ull;
+        return static_cast<unsigned long>((h >> 16) % 2000000000ull) + 1;
+    }
+
+    ResultCollector::ResultCollector(const Problem &problem, const std::vector<PreparedVariant> &variants,
+                                     BenchmarkResult &result)
+      : pb_(problem), variants_(variants), result_(result), records_(variants.size())
+    {
+    }
+
+    void ResultCollector::describeExperiment(const std::string &shard)
+    {
+        Experiment &e = result_.experiment;
+        e.name = pb_.name;
+        e.omplVersion = KINOSTEER_OMPL_VERSION;
+        char host[256] = "unknown";
+        gethostname(host, sizeof host);
+        e.host = host;
+        const std::time_t now = std::time(nullptr);
+        char buf[64];
+        std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", std::gmtime(&now));
+        e.startTime = buf;
+        e.seed = pb_.seed;
+        e.timeLimit = pb_.timeLimit;
+        e.memoryLimit = pb_.memLimit;
+        e.runCount = pb_.runCount;
+        e.properties["kinosteer version STRING"] = KINOSTEER_VERSION;
+        e.properties["system STRING"] = pb_.system->system().name();
+        e.properties["shard STRING"] = shard;
+        e.properties["config STRING"] = pb_.configPath;
+        e.properties["objective STRING"] = toString(pb_.objective);
+        e.properties["motion check STRING"] = pb_.continuous ? "continuous" : "discrete";
+        e.properties["simplify BOOLEAN"] = pb_.simplify ? "1" : "0";
+        e.properties["goal threshold REAL"] = fmt(pb_.goalTolerance);
+        if (!pb_.statespace.empty())
+            e.properties["statespace STRING"] = pb_.statespace;
+        e.cpuInfo = ompl::machine::getCPUInfo();
+        std::ostringstream setup;
+        setup << "Kinosteer " << KINOSTEER_VERSION << " benchmark of " << pb_.configPath << "\nsystem "
+              << pb_.system->system().name() << " (" << pb_.system->path() << ")\nstart " << toString(pb_.start)
+              << "\ngoal " << toString(pb_.goal) << " tolerance " << pb_.goalTolerance << "\n";
+        for (const auto &w : result_.warnings)
+            setup << "warning: " << w << "\n";
+        e.setup = setup.str();
+        e.planners.resize(variants_.size());
+        for (std::size_t v = 0; v < variants_.size(); ++v)
+        {
+            e.planners[v].name = variants_[v].variant.label;
+            e.planners[v].progressProperties = variants_[v].progressNames;
+        }
+    }
+
+    void ResultCollector::addRun(std::size_t variant, unsigned int run, RunRecord r, double wallTime)
+    {
+        result_.runWallTime += wallTime;
+        result_.plannerTime += r.solveTime;
+        result_.plannerDataTime += r.plannerDataTime;
+        r.props["seed INTEGER"] = std::to_string(runSeed(pb_.seed, variants_[variant].variant.label, run));
+        r.props["crashed BOOLEAN"] = "0";
+        records_[variant].emplace_back(run, std::move(r));
+    }
+
+    void ResultCollector::addCrash(std::size_t variant, unsigned int run, RunRecord r, const std::string &why)
+    {
+        const std::string &label = variants_[variant].variant.label;
+        r.ok = false;
+        r.solved = false;
+        r.props["seed INTEGER"] = std::to_string(runSeed(pb_.seed, label, run));
+        r.props["status ENUM"] = std::to_string(static_cast<int>(ompl::base::PlannerStatus::CRASH));
+        r.props["solved BOOLEAN"] = "0";
+        r.props["time REAL"] = fmt(pb_.timeLimit);
+        r.props["crashed BOOLEAN"] = "1";
+        result_.warnings.push_back(label + " run " + std::to_string(run) + why);
+        records_[variant].emplace_back(run, std::move(r));
+    }
+
+    void ResultCollector::finish(double totalTime)
+    {
+        Experiment &e = result_.experiment;
+        e.totalTime = totalTime;
+        // What the harness adds to the planners' own time: process start, space and planner
+        // setup, measuring and reporting the path (the wall time of a run beyond its solve()).
+        if (result_.plannerTime > 0.0)
+            e.properties["harness overhead REAL"] =
+                fmt((result_.runWallTime - result_.plannerTime - result_.plannerDataTime) / result_.plannerTime);
+        e.properties["planner data time REAL"] = fmt(result_.plannerDataTime);
+        for (std::size_t v = 0; v < variants_.size(); ++v)
+            collectPlanner(v);
+    }
+
+    void ResultCollector::collectPlanner(std::size_t v)
+    {
+        const PreparedVariant &pv = variants_[v];
+        auto &list = records_[v];
+        std::sort(list.begin(), list.end(), [](const auto &a, const auto &b) { return a.first < b.first; });
+        PlannerRecord &rec = result_.experiment.planners[v];
+        // Every planner and SpaceInformation parameter (after setup, as the first run that
+        // finished reported them; the config's own values if none did), and Kinosteer's
+        // description of the variant.
+        rec.common = pv.params;
+        rec.common.insert(pv.spaceParams.begin(), pv.spaceParams.end());
+        for (const auto &[run, r] : list)
+            if (r.ok)
+            {
+                rec.common = r.params;
+                break;
+            }
+        rec.common["steer mode"] = toString(pv.variant.mode);
+        if (pv.variant.steered && pb_.setup.avoidingPropagator)
+            rec.common["steering"] = "cheapest collision-free word";
+        if (!pv.sampler.empty())
+            rec.common["valid state sampler"] = pv.sampler;
+        const bool higherIsBetter = pb_.objective == ObjectiveKind::MaxMinClearance;
+        RunPath best;
+        best.planner = pv.variant.label;
+        best.length = INFINITY;
+        std::optional<SavedPath> bestSaved;  // save_paths = shortest: this planner's best
+        double bestCost = higherIsBetter ? -INFINITY : INFINITY;
+        for (auto &[run, r] : list)
+        {
+            const bool solved = r.ok && r.solved;
+            if (solved && r.pathLength < best.length)
+            {
+                best.run = run;
+                best.solved = true;
+                best.length = r.pathLength;
+                best.poses = r.poses;
+            }
+            if (solved && !r.savedPath.empty())
+            {
+                if (pb_.savePaths == SavePaths::All)
+                    result_.savedPaths.push_back({best.planner, run, r.savedPath});
+                else if (higherIsBetter ? r.cost > bestCost : r.cost < bestCost)
+                {
+                    bestCost = r.cost;
+                    bestSaved = SavedPath{best.planner, run, r.savedPath};
+                }
+            }
+            rec.runs.push_back(std::move(r.props));
+            rec.progress.push_back(std::move(r.progress));
+        }
+        if (bestSaved)
+            result_.savedPaths.push_back(*bestSaved);
+        if (best.solved)
+            result_.paths.push_back(best);
+    }
+}  // namespace kinosteer::harness

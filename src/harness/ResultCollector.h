@@ -1,0 +1,52 @@
+#pragma once
+/// @file ResultCollector.h
+/// Run records → the OMPL benchmark log: the experiment's description and properties, each
+/// planner's runs in run order, its parameters, the best path for the report and the paths
+/// save_paths asks for.
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "harness/BenchmarkRunner.h"
+#include "harness/RunRecord.h"
+#include "harness/Variants.h"
+
+namespace kinosteer::harness
+{
+    /// Collects the records of one benchmark into a BenchmarkResult.
+    class ResultCollector
+    {
+    public:
+        /// @p problem, @p variants and @p result must outlive the collector.
+        ResultCollector(const Problem &problem, const std::vector<PreparedVariant> &variants, BenchmarkResult &result);
+
+        /// The experiment's name, host, time, limits, properties and setup text; the
+        /// planners' names and progress properties. @p shard reads "K/N".
+        void describeExperiment(const std::string &shard);
+
+        /// A completed run (record.ok) of @p variant; @p wallTime: process start to result.
+        void addRun(std::size_t variant, unsigned int run, RunRecord record, double wallTime);
+
+        /// A run that crashed, was killed, or failed (@p why, in the warnings after its label
+        /// and run: "… run 3 died of signal Aborted"): recorded with status CRASH, unsolved,
+        /// its time the time limit.
+        void addCrash(std::size_t variant, unsigned int run, RunRecord record, const std::string &why);
+
+        /// Every run into the log (in run order), the harness overhead properties, the best
+        /// solved path of each planner and the saved paths. @p totalTime: the runs' wall time.
+        void finish(double totalTime);
+
+    private:
+        void collectPlanner(std::size_t variant);
+
+        const Problem &pb_;
+        const std::vector<PreparedVariant> &variants_;
+        BenchmarkResult &result_;
+        std::vector<std::vector<std::pair<unsigned int, RunRecord>>> records_;  ///< per variant
+    };
+
+    /// A deterministic per-run seed from the experiment seed, the planner's label and the run.
+    unsigned long runSeed(unsigned long base, const std::string &label, unsigned int run);
+}  // namespace kinosteer::harness
