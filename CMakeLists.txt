@@ -68,20 +68,31 @@ add_subdirectory(plugins)
 
 # ---------------------------------------------------------------- tools
 if(KINOSTEER_BUILD_TOOLS)
+  # The command-line layer every tool shares (--help, --version, --k=v and --k v, usage exit 2).
+  find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
+  add_library(kinosteer_command_line STATIC "${PROJECT_SOURCE_DIR}/src/tools/CommandLine.cpp")
+  target_include_directories(kinosteer_command_line PUBLIC "${PROJECT_SOURCE_DIR}/src/tools"
+                                                    PRIVATE "${PROJECT_BINARY_DIR}/include")
+  target_link_libraries(kinosteer_command_line PRIVATE Boost::program_options)
+  target_compile_features(kinosteer_command_line PUBLIC cxx_std_17)
+  target_compile_options(kinosteer_command_line PRIVATE -Wall -Wextra)
+  set_target_properties(kinosteer_command_line PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
   file(GLOB _kinosteer_cli_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/cli/*.cpp")
   add_executable(kinosteer_analyze ${_kinosteer_cli_sources})
-  target_link_libraries(kinosteer_analyze PRIVATE kinosteer_harness)
+  target_link_libraries(kinosteer_analyze PRIVATE kinosteer_harness kinosteer_command_line)
   target_compile_options(kinosteer_analyze PRIVATE -Wall -Wextra)
   install(TARGETS kinosteer_analyze RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   add_executable(kinosteer_benchmark "${PROJECT_SOURCE_DIR}/src/tools/kinosteer_benchmark.cpp")
-  target_link_libraries(kinosteer_benchmark PRIVATE kinosteer_harness)
+  target_link_libraries(kinosteer_benchmark PRIVATE kinosteer_harness kinosteer_command_line)
   add_dependencies(kinosteer_benchmark kinosteer_plugins)
   install(TARGETS kinosteer_benchmark RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   add_executable(kinosteer_report "${PROJECT_SOURCE_DIR}/src/tools/kinosteer_report.cpp")
-  target_link_libraries(kinosteer_report PRIVATE kinosteer_harness)
+  target_link_libraries(kinosteer_report PRIVATE kinosteer_harness kinosteer_command_line)
   install(TARGETS kinosteer_report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   add_executable(kinosteer_demo "${PROJECT_SOURCE_DIR}/src/demo/kinosteer_demo.cpp")
-  target_link_libraries(kinosteer_demo PRIVATE kinosteer::kinosteer)
+  target_link_libraries(kinosteer_demo PRIVATE kinosteer::kinosteer kinosteer_command_line)
+  target_include_directories(kinosteer_demo PRIVATE "${PROJECT_SOURCE_DIR}/src")  # detail/Parse.h
   install(TARGETS kinosteer_demo RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "Command.h"
-#include "Json.h"
+#include "detail/Json.h"
 #include "MatrixArg.h"
 #include "kinosteer/analysis/Controllability.h"
 
@@ -37,7 +37,7 @@ namespace kinosteer::cli
             const analysis::PbhResult pbh = analysis::pbhTest(A, B);
             if (args.has("json"))
             {
-                JsonWriter json(out);
+                kinosteer::detail::JsonWriter json(out);
                 json.beginObject();
                 json.member("n", static_cast<int>(A.rows())).member("m", static_cast<int>(B.cols()));
                 json.key("kalman_matrix");

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "Command.h"
-#include "Json.h"
+#include "detail/Json.h"
 #include "kinosteer/analysis/DoubleIntegratorHjb.h"
 #include "kinosteer/analysis/Riccati.h"
 
@@ -84,7 +84,7 @@ namespace kinosteer::cli
 
             if (args.has("json"))
             {
-                JsonWriter json(out);
+                kinosteer::detail::JsonWriter json(out);
                 json.beginObject();
                 json.member("system", system).member("cost", cost).member("nodes_per_axis", nodes);
                 json.member("spacing", solver.grid().spacing(0)).member("sweeps", report.sweeps);

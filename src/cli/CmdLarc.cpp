@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "Command.h"
-#include "Json.h"
+#include "detail/Json.h"
 #include "kinosteer/analysis/ControlSystems.h"
 #include "kinosteer/analysis/LieBracket.h"
 
@@ -68,7 +68,7 @@ namespace kinosteer::cli
 
         std::vector<double> toStd(const Eigen::VectorXd &v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
-        void writeReportJson(JsonWriter &j, const LarcReport &r)
+        void writeReportJson(kinosteer::detail::JsonWriter &j, const LarcReport &r)
         {
             j.beginObject();
             j.member("state", toStd(r.state));
@@ -173,7 +173,7 @@ namespace kinosteer::cli
 
             if (args.has("json"))
             {
-                JsonWriter j(out);
+                kinosteer::detail::JsonWriter j(out);
                 j.beginObject();
                 j.member("system", sys.name);
                 j.member("description", sys.description);

@@ -4,7 +4,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "Command.h"
-#include "Json.h"
+#include "detail/Json.h"
 #include "MatrixArg.h"
 #include "kinosteer/analysis/Riccati.h"
 
@@ -23,7 +23,7 @@ namespace kinosteer::cli
             const Eigen::VectorXcd cl = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * s.K, false).eigenvalues();
             if (args.has("json"))
             {
-                JsonWriter json(out);
+                kinosteer::detail::JsonWriter json(out);
                 json.beginObject();
                 json.key("P");
                 writeMatrix(json, s.P);

@@ -10,19 +10,20 @@
 #include <string>
 #include <vector>
 
+#include "CommandLine.h"
+
 namespace kinosteer::cli
 {
     /// Bad command-line usage: printed with the subcommand's usage text, exit code 2.
-    struct UsageError : std::runtime_error
-    {
-        using std::runtime_error::runtime_error;
-    };
+    using tools::UsageError;
 
-    /// Parsed "--key value" / "--flag" arguments of one subcommand.
+    /// Parsed "--key value" / "--key=value" / "--flag" arguments of one subcommand, through
+    /// the tools' shared command-line layer (tools::CommandLine).
     class Args
     {
     public:
-        /// Parses @p argv; @p flags lists the options that take no value.
+        /// Parses @p argv; @p valued lists the options that take a value, @p flags those that
+        /// take none. Throws UsageError naming an unknown option, a missing value, a repeat.
         Args(const std::vector<std::string> &argv, const std::vector<std::string> &valued,
              const std::vector<std::string> &flags);
 
@@ -37,7 +38,7 @@ namespace kinosteer::cli
         std::vector<double> numbers(const std::string &key) const;
 
     private:
-        std::map<std::string, std::string> values_;
+        tools::ParsedCommandLine parsed_;
     };
 
     /// Parses a finite double from @p text; throws UsageError naming @p what.

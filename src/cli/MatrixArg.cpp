@@ -59,7 +59,7 @@ namespace kinosteer::cli
         return M;
     }
 
-    void writeMatrix(JsonWriter &json, const Eigen::MatrixXd &M)
+    void writeMatrix(kinosteer::detail::JsonWriter &json, const Eigen::MatrixXd &M)
     {
         json.beginArray();
         for (Eigen::Index i = 0; i < M.rows(); ++i)

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "Json.h"
+#include "detail/Json.h"
 
 namespace kinosteer::cli
 {
@@ -15,7 +15,7 @@ namespace kinosteer::cli
     Eigen::MatrixXd parseMatrix(const std::string &text, const std::string &what);
 
     /// Writes @p M as a JSON array of row arrays.
-    void writeMatrix(JsonWriter &json, const Eigen::MatrixXd &M);
+    void writeMatrix(kinosteer::detail::JsonWriter &json, const Eigen::MatrixXd &M);
 
     /// Formats @p M for humans: one "[a, b, …]" line per row, each prefixed by @p indent.
     std::string formatMatrix(const Eigen::MatrixXd &M, const std::string &indent);

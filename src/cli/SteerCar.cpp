@@ -5,7 +5,7 @@
 #include <ostream>
 
 #include "Command.h"
-#include "Json.h"
+#include "detail/Json.h"
 #include "kinosteer/steering/Angle.h"
 #include "kinosteer/steering/DubinsSteering.h"
 #include "kinosteer/steering/ReedsSheppSteering.h"
@@ -36,7 +36,7 @@ namespace kinosteer::cli
             return std::hypot(end.x - goal.x, end.y - goal.y) + rho * std::fabs(angleDiff(end.theta, goal.theta));
         }
 
-        void writePath(JsonWriter &j, const CarPath &p)
+        void writePath(kinosteer::detail::JsonWriter &j, const CarPath &p)
         {
             j.key("segments").beginArray();
             for (std::size_t i = 0; i < p.count; ++i)
@@ -74,7 +74,7 @@ namespace kinosteer::cli
                 n = steer.candidates(from, to, all);
             if (args.has("json"))
             {
-                JsonWriter j(out);
+                kinosteer::detail::JsonWriter j(out);
                 j.beginObject().member("system", system).member("turning_radius", steer.turningRadius());
                 j.member("word", p.word()).member("cost", cost).member("length", p.length()).member("cusps", p.cusps());
                 writePath(j, p);

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "Command.h"
-#include "Json.h"
+#include "detail/Json.h"
 #include "kinosteer/steering/FixedFinalStateSteering.h"
 #include "kinosteer/steering/LqrSteering.h"
 
@@ -37,7 +37,7 @@ namespace kinosteer::cli
             const double r = args.number("r", 1.0);
             const std::string mode = args.get("mode", "lqr");
             const auto from = toVector<D>(fromV), to = toVector<D>(toV);
-            JsonWriter json(out);
+            kinosteer::detail::JsonWriter json(out);
             const bool asJson = args.has("json");
             if (mode == "exact")
             {

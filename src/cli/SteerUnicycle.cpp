@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "Command.h"
-#include "Json.h"
+#include "detail/Json.h"
 #include "kinosteer/steering/Angle.h"
 #include "kinosteer/steering/UnicycleSinusoidSteering.h"
 
@@ -63,7 +63,7 @@ namespace kinosteer::cli
 
             if (args.has("json"))
             {
-                JsonWriter j(out);
+                kinosteer::detail::JsonWriter j(out);
                 j.beginObject();
                 j.member("system", "unicycle_sinusoid");
                 j.member("from", asVector(from));

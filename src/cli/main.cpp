@@ -56,63 +56,21 @@ namespace kinosteer::cli
     Args::Args(const std::vector<std::string> &argv, const std::vector<std::string> &valued,
                const std::vector<std::string> &flags)
     {
-        auto contains = [](const std::vector<std::string> &v, const std::string &s) {
-            for (const auto &x : v)
-                if (x == s)
-                    return true;
-            return false;
-        };
-        for (std::size_t i = 0; i < argv.size(); ++i)
-        {
-            const std::string &a = argv[i];
-            if (a.rfind("--", 0) != 0)
-                throw UsageError("unexpected argument '" + a + "'");
-            std::string key = a.substr(2);
-            std::string value;
-            const auto eq = key.find('=');
-            const bool inlineValue = eq != std::string::npos;
-            if (inlineValue)
-            {
-                value = key.substr(eq + 1);
-                key = key.substr(0, eq);
-            }
-            if (values_.count(key))
-                throw UsageError("option --" + key + " given twice");
-            if (contains(flags, key))
-            {
-                if (inlineValue)
-                    throw UsageError("option --" + key + " takes no value");
-                values_[key] = "";
-            }
-            else if (contains(valued, key))
-            {
-                if (!inlineValue)
-                {
-                    if (i + 1 >= argv.size())
-                        throw UsageError("option --" + key + " needs a value");
-                    value = argv[++i];
-                }
-                values_[key] = value;
-            }
-            else
-                throw UsageError("unknown option --" + key);
-        }
+        tools::CommandLine line("kinosteer_analyze");
+        for (const auto &v : valued)
+            line.option(v);
+        for (const auto &f : flags)
+            line.flag(f);
+        parsed_ = line.parse(argv);
     }
 
-    bool Args::has(const std::string &key) const { return values_.count(key) != 0; }
+    bool Args::has(const std::string &key) const { return parsed_.has(key); }
 
-    const std::string &Args::require(const std::string &key) const
-    {
-        auto it = values_.find(key);
-        if (it == values_.end())
-            throw UsageError("missing required option --" + key);
-        return it->second;
-    }
+    const std::string &Args::require(const std::string &key) const { return parsed_.require(key); }
 
     std::string Args::get(const std::string &key, const std::string &fallback) const
     {
-        auto it = values_.find(key);
-        return it == values_.end() ? fallback : it->second;
+        return parsed_.get(key, fallback);
     }
 
     double Args::number(const std::string &key, double fallback) const
@@ -136,7 +94,9 @@ namespace
             << "usage: kinosteer_analyze <command> [options]\n\ncommands:\n";
         for (const auto &[name, cmd] : kinosteer::cli::commands())
             out << "  " << name << "\t" << cmd.summary << "\n";
-        out << "\nkinosteer_analyze help <command> prints a command's options.\n";
+        out << "\nkinosteer_analyze help <command> (or <command> --help) prints a command's options;\n"
+               "kinosteer_analyze --version prints the Kinosteer and OMPL versions.\n"
+               "Options are --key value or --key=value.\n";
     }
 }  // namespace
 
@@ -147,7 +107,7 @@ int main(int argc, char **argv)
     if (args.empty())
     {
         printHelp(std::cerr);
-        return 2;
+        return kinosteer::tools::kUsageExitCode;
     }
     const std::string name = args.front();
     args.erase(args.begin());
@@ -161,16 +121,33 @@ int main(int argc, char **argv)
     }
     if (name == "--version")
     {
-        std::cout << "kinosteer_analyze " KINOSTEER_VERSION "\n";
+        std::cout << kinosteer::tools::versionText("kinosteer_analyze");
         return 0;
+    }
+    if (name.size() > 1 && name[0] == '-')
+    {
+        std::cerr << "kinosteer_analyze: unknown option " << name.substr(0, name.find('=')) << "\n";
+        printHelp(std::cerr);
+        return kinosteer::tools::kUsageExitCode;
     }
     auto it = commands().find(name);
     if (it == commands().end())
     {
         std::cerr << "kinosteer_analyze: unknown command '" << name << "'\n";
         printHelp(std::cerr);
-        return 2;
+        return kinosteer::tools::kUsageExitCode;
     }
+    for (const auto &a : args)
+        if (a == "--help" || a == "-h")
+        {
+            std::cout << it->second.usage;
+            return 0;
+        }
+        else if (a == "--version")
+        {
+            std::cout << kinosteer::tools::versionText("kinosteer_analyze");
+            return 0;
+        }
     try
     {
         return it->second.run(args, std::cout);
@@ -178,7 +155,7 @@ int main(int argc, char **argv)
     catch (const UsageError &e)
     {
         std::cerr << "kinosteer_analyze " << name << ": " << e.what() << "\n\n" << it->second.usage;
-        return 2;
+        return kinosteer::tools::kUsageExitCode;
     }
     catch (const std::exception &e)
     {

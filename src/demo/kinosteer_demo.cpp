@@ -1,6 +1,6 @@
 // kinosteer_demo: plans a car path with Kinosteer's Dubins and Reeds–Shepp spaces and
 // prints what it found — the main job until the benchmark harness lands.
-//   kinosteer_demo [--time SECONDS] [--seed N]
+//   kinosteer_demo [--time SECONDS] [--seed N] [--help] [--version]
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -17,6 +17,8 @@
 #include <string>
 
 #include "kinosteer/Version.h"
+#include "detail/Parse.h"
+#include "CommandLine.h"
 #include "kinosteer/ompl/DubinsStateSpace.h"
 #include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
@@ -92,24 +94,35 @@ namespace
 
 int main(int argc, char **argv)
 {
+    const char *const usage = "usage: kinosteer_demo [--time SECONDS] [--seed N] [--help] [--version]\n";
+    kinosteer::tools::CommandLine line("kinosteer_demo");
+    line.option("time", "SECONDS", "planning time per car (> 0, default 5)")
+        .option("seed", "N", "OMPL's random seed (default 1)");
     double seconds = 5.0;
     unsigned long seed = 1;
-    for (int i = 1; i < argc; ++i)
+    try
     {
-        if (std::strcmp(argv[i], "--time") == 0 && i + 1 < argc)
-            seconds = std::strtod(argv[++i], nullptr);
-        else if (std::strcmp(argv[i], "--seed") == 0 && i + 1 < argc)
-            seed = std::strtoul(argv[++i], nullptr, 10);
-        else
+        const kinosteer::tools::ParsedCommandLine args = line.parse(argc, argv);
+        if (args.helpWanted())
         {
-            std::fprintf(stderr, "usage: kinosteer_demo [--time SECONDS] [--seed N]\n");
-            return 2;
+            std::printf("%s\n%s", usage, line.optionTable().c_str());
+            return 0;
         }
+        if (args.versionWanted())
+        {
+            std::printf("%s", kinosteer::tools::versionText("kinosteer_demo").c_str());
+            return 0;
+        }
+        if (args.has("time") &&
+            (kinosteer::parseDouble(args.require("time"), seconds) != kinosteer::ParsedNumber::Ok || !(seconds > 0.0)))
+            throw kinosteer::tools::UsageError("--time must be a number > 0, got '" + args.require("time") + "'");
+        if (args.has("seed") && !kinosteer::parseInteger(args.require("seed"), seed))
+            throw kinosteer::tools::UsageError("--seed must be a whole number >= 0, got '" + args.require("seed") + "'");
     }
-    if (!(seconds > 0.0))
+    catch (const kinosteer::tools::UsageError &e)
     {
-        std::fprintf(stderr, "kinosteer_demo: --time must be > 0\n");
-        return 2;
+        std::fprintf(stderr, "kinosteer_demo: %s\n\n%s", e.what(), usage);
+        return kinosteer::tools::kUsageExitCode;
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <unistd.h>
 
+#include "detail/Parse.h"
+
 namespace kinosteer::harness
 {
     namespace
@@ -24,9 +26,13 @@ namespace kinosteer::harness
         }
     }  // namespace
 
-    void writeLog(std::ostream &out, const Experiment &e)
+    void writeLog(std::ostream &stream, const Experiment &e)
     {
-        out.precision(17);
+        // Counts through a "C"-locale stream and reals through formatDouble (the shortest text
+        // that reads back to the same double): the global locale never reaches the log
+        // (a German one would write "0,1 seconds per run" and "1.000 runs").
+        std::ostringstream out;
+        out.imbue(std::locale::classic());
         out << "OMPL version " << (e.omplVersion.empty() ? "0.0.0" : e.omplVersion) << '\n';
         out << "Experiment " << (e.name.empty() ? "NO_NAME" : e.name) << '\n';
         out << e.properties.size() << " experiment properties\n";
@@ -37,10 +43,10 @@ namespace kinosteer::harness
         block(out, e.setup);
         block(out, e.cpuInfo);
         out << e.seed << " is the random seed\n";
-        out << e.timeLimit << " seconds per run\n";
-        out << e.memoryLimit << " MB per run\n";
+        out << formatDouble(e.timeLimit) << " seconds per run\n";
+        out << formatDouble(e.memoryLimit) << " MB per run\n";
         out << e.runCount << " runs per planner\n";
-        out << e.totalTime << " seconds spent to collect the data\n";
+        out << formatDouble(e.totalTime) << " seconds spent to collect the data\n";
         out << "1 enum type\nstatus";
         for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
             out << '|' << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i)).asString();
@@ -90,6 +96,7 @@ namespace kinosteer::harness
             }
             out << ".\n";
         }
+        stream << out.str();
     }
 
     void writeFileAtomically(const std::string &path, const std::string &text)

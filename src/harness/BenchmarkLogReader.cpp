@@ -8,6 +8,8 @@
 #include <limits>
 #include <vector>
 
+#include "detail/Parse.h"
+
 namespace kinosteer::harness
 {
     namespace
@@ -57,10 +59,8 @@ namespace kinosteer::harness
             {
                 const std::string what = "'N " + suffix + "' with a whole number N";
                 const std::string num = numberText(suffix, what);
-                char *end = nullptr;
-                errno = 0;
-                const unsigned long v = std::strtoul(num.c_str(), &end, 10);
-                if (num.empty() || num[0] == '-' || *end != '\0' || errno == ERANGE)
+                unsigned long v = 0;
+                if (!parseInteger(num, v))
                     fail(lineNumber() - 1, what);
                 return v;
             }
@@ -70,9 +70,8 @@ namespace kinosteer::harness
             {
                 const std::string what = "'X " + suffix + "' with a number X";
                 const std::string num = numberText(suffix, what);
-                char *end = nullptr;
-                const double v = std::strtod(num.c_str(), &end);
-                if (num.empty() || *end != '\0')
+                double v = 0.0;
+                if (!parseReal(num, v))
                     fail(lineNumber() - 1, what);
                 return v;
             }
@@ -192,10 +191,8 @@ namespace kinosteer::harness
             const std::string suffix = " progress properties for each run";
             if (l.size() <= suffix.size() || l.compare(l.size() - suffix.size(), suffix.size(), suffix) != 0)
                 c.fail(at, "'.' ending planner " + p.name + " or 'N progress properties for each run'");
-            char *end = nullptr;
-            const std::string num = l.substr(0, l.size() - suffix.size());
-            const unsigned long nprog = std::strtoul(num.c_str(), &end, 10);
-            if (num.empty() || num[0] == '-' || *end != '\0')
+            unsigned long nprog = 0;
+            if (!parseInteger(l.substr(0, l.size() - suffix.size()), nprog))
                 c.fail(at, "'N progress properties for each run' with a whole number N");
             for (unsigned long i = 0; i < nprog; ++i)
                 p.progressProperties.push_back(c.next("a progress property name"));

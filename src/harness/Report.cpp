@@ -16,6 +16,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "detail/Json.h"
+#include "detail/Parse.h"
 #include "harness/BenchmarkLogReader.h"
 
 namespace kinosteer::harness
@@ -38,8 +40,17 @@ namespace kinosteer::harness
                 return std::numeric_limits<double>::quiet_NaN();
             if (it->second == "inf")
                 return std::numeric_limits<double>::infinity();
-            return std::strtod(it->second.c_str(), nullptr);
+            double v = std::numeric_limits<double>::quiet_NaN();
+            parseDouble(it->second, v);  // anything else that is not a number counts as no value
+            return v;
         }
+
+        /// A string stream that formats numbers in the "C" locale whatever the global one is
+        /// (an ostringstream takes std::locale::global's at construction: "2,5", "12.345").
+        struct CStream : std::ostringstream
+        {
+            CStream() { imbue(std::locale::classic()); }
+        };
 
         std::string esc(const std::string &s)
         {
@@ -56,22 +67,11 @@ namespace kinosteer::harness
             return o;
         }
 
-        std::string jsonNum(double v)
-        {
-            if (!std::isfinite(v))
-                return "null";
-            std::ostringstream o;
-            o << std::setprecision(12) << v;
-            return o.str();
-        }
-
         std::string fixed(double v, int digits = 3)
         {
             if (std::isnan(v))
                 return "–";
-            std::ostringstream o;
-            o << std::fixed << std::setprecision(digits) << v;
-            return o.str();
+            return formatFixed(v, digits);
         }
 
         const char *kColors[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e",
@@ -87,7 +87,7 @@ namespace kinosteer::harness
             const double scale = 560.0 / std::max(w, h);
             auto X = [&](double x) { return (x - d.bounds[0]) * scale; };
             auto Y = [&](double y) { return (d.bounds[3] - y) * scale; };
-            std::ostringstream s;
+            CStream s;
             s << std::setprecision(5);
             s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << w * scale << "' height='" << h * scale
               << "' class='world'><rect width='100%' height='100%' fill='#fafafa' stroke='#333'/>";
@@ -132,7 +132,7 @@ namespace kinosteer::harness
             if (hi <= 0.0)
                 hi = 1.0;
             const double left = 230, width = 420, row = 22;
-            std::ostringstream s;
+            CStream s;
             s << std::setprecision(5);
             s << "<svg xmlns='http://www.w3.org/2000/svg' width='" << left + width + 40 << "' height='"
               << row * sums.size() + 30 << "'>";
@@ -212,43 +212,47 @@ namespace kinosteer::harness
 
         double successRate(const PlannerSummary &s) { return s.runs ? double(s.solved) / s.runs : 0.0; }
 
-        /// The summary.json object of one experiment; @p head is inserted first (a
-        /// comparison's "label" and "log").
-        std::string experimentJson(const ReportInput &in, const std::string &head)
+        /// The members of one experiment's summary.json object, written into an open object.
+        void experimentMembers(detail::JsonWriter &json, const ReportInput &in)
         {
             const Experiment &e = in.experiment;
             const auto sums = summarize(e);
             const double bestKnown = bestKnownLength(sums);
-            std::ostringstream json;
-            json << "{" << head << "\"experiment\":\"" << esc(e.name) << "\",\"config\":\"" << esc(in.config)
-                 << "\",\"seed\":" << e.seed << ",\"time_limit\":" << jsonNum(e.timeLimit)
-                 << ",\"run_count\":" << e.runCount << ",\"best_known_length\":" << jsonNum(bestKnown);
+            json.member("experiment", e.name).member("config", in.config).member("seed", e.seed);
+            json.member("time_limit", e.timeLimit).member("run_count", e.runCount);
+            json.member("best_known_length", bestKnown);
             // What the harness added to the planners' own time (absent in logs of other tools).
-            const auto overhead = e.properties.find("harness overhead REAL");
-            const auto dataTime = e.properties.find("planner data time REAL");
-            auto prop = [&](std::map<std::string, std::string>::const_iterator it) {
-                return it == e.properties.end() ? std::string("null")
-                                                : jsonNum(std::strtod(it->second.c_str(), nullptr));
-            };
-            json << ",\"harness_overhead\":" << prop(overhead) << ",\"planner_data_time\":" << prop(dataTime)
-                 << ",\"planners\":[";
-            for (std::size_t i = 0; i < sums.size(); ++i)
+            for (const auto &[key, property] : {std::pair("harness_overhead", "harness overhead REAL"),
+                                                std::pair("planner_data_time", "planner data time REAL")})
             {
-                const auto &s = sums[i];
-                json << (i ? "," : "") << "{\"name\":\"" << esc(s.name) << "\",\"mode\":\"" << s.mode
-                     << "\",\"runs\":" << s.runs << ",\"solved\":" << s.solved << ",\"approximate\":" << s.approximate
-                     << ",\"crashed\":" << s.crashed << ",\"success_rate\":" << jsonNum(successRate(s))
-                     << ",\"median_time\":" << jsonNum(s.medianTime) << ",\"median_length\":" << jsonNum(s.medianLength)
-                     << ",\"median_length_relative\":" << jsonNum(s.medianLength / bestKnown)
-                     << ",\"median_goal_distance\":" << jsonNum(s.medianGoalDistance)
-                     << ",\"median_cusps\":" << jsonNum(s.medianCusps) << "}";
+                const auto it = e.properties.find(property);
+                double v = std::numeric_limits<double>::quiet_NaN();
+                if (it != e.properties.end())
+                    parseDouble(it->second, v);
+                json.member(key, v);
             }
-            json << "],\"warnings\":[";
-            const auto &warnings = in.sidecar.warnings;
-            for (std::size_t i = 0; i < warnings.size(); ++i)
-                json << (i ? "," : "") << "\"" << esc(warnings[i]) << "\"";
-            json << "]}";
-            return json.str();
+            json.key("planners").beginArray();
+            for (const auto &s : sums)
+            {
+                json.beginObject()
+                    .member("name", s.name)
+                    .member("mode", s.mode)
+                    .member("runs", s.runs)
+                    .member("solved", s.solved)
+                    .member("approximate", s.approximate)
+                    .member("crashed", s.crashed)
+                    .member("success_rate", successRate(s))
+                    .member("median_time", s.medianTime)
+                    .member("median_length", s.medianLength)
+                    .member("median_length_relative", s.medianLength / bestKnown)
+                    .member("median_goal_distance", s.medianGoalDistance)
+                    .member("median_cusps", s.medianCusps)
+                    .endObject();
+            }
+            json.endArray().key("warnings").beginArray();
+            for (const auto &w : in.sidecar.warnings)
+                json.value(w);
+            json.endArray();
         }
 
         const char *kStyle =
@@ -273,9 +277,14 @@ namespace kinosteer::harness
             const auto sums = summarize(e);
             const double bestKnown = bestKnownLength(sums);
             ReportFiles out;
-            out.json = experimentJson(in, "") + "\n";
+            std::ostringstream json;
+            detail::JsonWriter writer(json, detail::NonFinite::Null);
+            writer.beginObject();
+            experimentMembers(writer, in);
+            writer.endObject();
+            out.json = json.str();
 
-            std::ostringstream h;
+            CStream h;
             h << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Kinosteer report: " << esc(e.name)
               << "</title>" << kStyle << "</head><body>";
             h << "<h1>" << esc(e.name) << "</h1><p>Config <code>" << esc(in.config) << "</code>, " << e.runCount
@@ -334,44 +343,49 @@ namespace kinosteer::harness
 
             ReportFiles out;
             std::ostringstream json;
-            json << "{\"logs\":[";
-            for (std::size_t i = 0; i < inputs.size(); ++i)
-                json << (i ? "," : "")
-                     << experimentJson(inputs[i], "\"label\":\"" + esc(inputs[i].label) + "\",\"log\":\"" +
-                                                      esc(inputs[i].log) + "\",");
-            json << "],\"comparison\":[";
-            for (std::size_t r = 0; r < rows.size(); ++r)
+            detail::JsonWriter w(json, detail::NonFinite::Null);
+            w.beginObject().key("logs").beginArray();
+            for (const auto &in : inputs)
+            {
+                w.beginObject().member("label", in.label).member("log", in.log);
+                experimentMembers(w, in);
+                w.endObject();
+            }
+            w.endArray().key("comparison").beginArray();
+            for (const auto &row : rows)
             {
                 std::string mode;
                 for (std::size_t i = 0; i < inputs.size() && mode.empty(); ++i)
-                    if (const PlannerSummary *s = find(i, rows[r]))
+                    if (const PlannerSummary *s = find(i, row))
                         mode = s->mode;
-                json << (r ? "," : "") << "{\"name\":\"" << esc(rows[r]) << "\",\"mode\":\"" << esc(mode)
-                     << "\",\"logs\":[";
+                w.beginObject().member("name", row).member("mode", mode).key("logs").beginArray();
                 for (std::size_t i = 0; i < inputs.size(); ++i)
                 {
-                    json << (i ? "," : "");
-                    const PlannerSummary *s = find(i, rows[r]);
+                    const PlannerSummary *s = find(i, row);
                     if (!s)
                     {
-                        json << "null";
+                        w.null();
                         continue;
                     }
-                    json << "{\"label\":\"" << esc(inputs[i].label) << "\",\"runs\":" << s->runs
-                         << ",\"solved\":" << s->solved << ",\"success_rate\":" << jsonNum(successRate(*s))
-                         << ",\"median_time\":" << jsonNum(s->medianTime)
-                         << ",\"median_length\":" << jsonNum(s->medianLength)
-                         << ",\"median_goal_distance\":" << jsonNum(s->medianGoalDistance) << "}";
+                    w.beginObject()
+                        .member("label", inputs[i].label)
+                        .member("runs", s->runs)
+                        .member("solved", s->solved)
+                        .member("success_rate", successRate(*s))
+                        .member("median_time", s->medianTime)
+                        .member("median_length", s->medianLength)
+                        .member("median_goal_distance", s->medianGoalDistance)
+                        .endObject();
                 }
-                json << "]}";
+                w.endArray().endObject();
             }
-            json << "]}\n";
+            w.endArray().endObject();
             out.json = json.str();
 
             std::string title;
             for (std::size_t i = 0; i < inputs.size(); ++i)
                 title += (i ? " vs " : "") + inputs[i].label;
-            std::ostringstream h;
+            CStream h;
             h << "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Kinosteer comparison: " << esc(title)
               << "</title>" << kStyle << "</head><body><h1>Comparison: " << esc(title) << "</h1>";
             h << "<h2>Logs</h2><table><tr><th>label</th><th>log</th><th>experiment</th><th>system</th><th>config</th>"
@@ -445,7 +459,7 @@ namespace kinosteer::harness
             bool first = true;
             for (double v : values)
             {
-                out << (first ? "" : " ") << v;
+                out << (first ? "" : " ") << formatDouble(v);
                 first = false;
             }
         }
@@ -491,15 +505,19 @@ namespace kinosteer::harness
                         fail(expected);
                     pos = keyword.size() + 1;
                 }
-                const char *p = text_.c_str() + pos;
-                while (*p)
+                while (pos < text_.size())
                 {
-                    char *end = nullptr;
-                    const double v = std::strtod(p, &end);
-                    if (end == p || (*end != ' ' && *end != '\0'))
+                    const std::size_t space = std::min(text_.find(' ', pos), text_.size());
+                    double v = 0.0;
+                    const std::string token = text_.substr(pos, space - pos);
+                    // inf and nan stand for a missing value (a path length of an unsolved run).
+                    if (token == "inf" || token == "-inf" || token == "nan")
+                        v = token == "nan" ? std::numeric_limits<double>::quiet_NaN()
+                                           : (token[0] == '-' ? -1.0 : 1.0) * std::numeric_limits<double>::infinity();
+                    else if (token.empty() || token[0] == ' ' || parseDouble(token, v) != ParsedNumber::Ok)
                         fail(expected);
                     out.push_back(v);
-                    p = *end ? end + 1 : end;
+                    pos = space == text_.size() ? space : space + 1;
                 }
                 if (n >= 0 && out.size() != static_cast<std::size_t>(n))
                     fail(expected);
@@ -570,9 +588,9 @@ namespace kinosteer::harness
         return writeReportFiles(dir, renderReport({in}));
     }
 
-    void writeDrawing(std::ostream &out, const DrawingSidecar &s)
+    void writeDrawing(std::ostream &stream, const DrawingSidecar &s)
     {
-        out.precision(17);
+        CStream out;  // the caller's stream may carry any locale: counts and numbers go through "C"
         const ProblemDrawing &d = s.drawing;
         out << "kinosteer drawing 1\nbounds ";
         putNumbers(out, {d.bounds[0], d.bounds[1], d.bounds[2], d.bounds[3]});
@@ -585,7 +603,7 @@ namespace kinosteer::harness
         {
             out << poly.size();
             for (const auto &p : poly)
-                out << ' ' << p[0] << ' ' << p[1];
+                out << ' ' << formatDouble(p[0]) << ' ' << formatDouble(p[1]);
             out << '\n';
         }
         out << "circles " << d.circles.size() << '\n';
@@ -600,7 +618,7 @@ namespace kinosteer::harness
         out << "paths " << s.paths.size() << '\n';
         for (const auto &p : s.paths)
         {
-            out << "path " << p.run << ' ' << (p.solved ? 1 : 0) << ' ' << p.length << ' ' << p.poses.size() << '\n'
+            out << "path " << p.run << ' ' << (p.solved ? 1 : 0) << ' ' << formatDouble(p.length) << ' ' << p.poses.size() << '\n'
                 << oneLine(p.planner) << '\n';
             for (const auto &q : p.poses)
             {
@@ -609,11 +627,12 @@ namespace kinosteer::harness
             }
         }
         out << "end\n";
+        stream << out.str();
     }
 
     void writeDrawingFile(const std::string &path, const DrawingSidecar &sidecar)
     {
-        std::ostringstream text;
+        CStream text;
         writeDrawing(text, sidecar);
         writeFileAtomically(path, text.str());
     }

@@ -17,6 +17,8 @@
 #include "harness/Planners.h"
 #include "harness/PluginLoader.h"
 #include "harness/Report.h"
+#include "detail/Parse.h"
+#include "CommandLine.h"
 
 using namespace kinosteer::harness;
 
@@ -27,6 +29,7 @@ namespace
         "                           [--run-count N] [--time-limit S] [--seed N] [--shard K/N] [--jobs J] [--quiet] [--check]\n"
         "                           [--strict]\n"
         "       kinosteer_benchmark --list-systems | --list-keys SYSTEM | --list-planners [--plugin-path DIRS]\n"
+        "       kinosteer_benchmark --help | --version\n"
         "Runs every [planner] of CONFIG in the sampled and analytical connection modes and writes\n"
         "DIR/<name>.log (OMPL benchmark log), DIR/<name>.paths (the world and best paths, for\n"
         "kinosteer_report), DIR/report.html and DIR/summary.json.\n"
@@ -38,14 +41,13 @@ namespace
     [[noreturn]] void usage(const std::string &msg)
     {
         std::cerr << "kinosteer_benchmark: " << msg << "\n\n" << kUsage;
-        std::exit(2);
+        std::exit(kinosteer::tools::kUsageExitCode);
     }
 
     long number(const std::string &opt, const std::string &v)
     {
-        char *end = nullptr;
-        const long n = std::strtol(v.c_str(), &end, 10);
-        if (v.empty() || *end != '\0' || n < 0)
+        long n = -1;
+        if (!kinosteer::parseInteger(v, n) || n < 0)
             usage(opt + " needs a whole number >= 0, got '" + v + "'");
         return n;
     }
@@ -110,71 +112,82 @@ int main(int argc, char **argv)
     bool listSystemsWanted = false, listPlannersWanted = false;
     BenchmarkOptions opt;
     opt.progress = isatty(STDERR_FILENO) != 0;
-    for (int i = 1; i < argc; ++i)
+    kinosteer::tools::CommandLine line("kinosteer_benchmark");
+    line.option("output", "DIR", "where the log, the drawing sidecar, report.html and summary.json go")
+        .option("resource-path", "DIRS", "folders searched for meshes (':'-separated)")
+        .option("plugin-path", "DIRS", "folders searched for system plugins (':'-separated)")
+        .option("run-count", "N", "runs per planner (overrides [benchmark] run_count)")
+        .option("time-limit", "S", "seconds per run (overrides [benchmark] time_limit)")
+        .option("seed", "N", "the random seed (overrides [problem] seed)")
+        .option("shard", "K/N", "run the K-th of N interleaved shards of the runs")
+        .option("jobs", "J", "runs in parallel")
+        .flag("quiet", "no progress and no planner output")
+        .flag("check", "validate the config completely and run nothing")
+        .flag("strict", "an unknown planner name is an error")
+        .flag("list-systems", "list the system plugins found")
+        .option("list-keys", "SYSTEM", "list the [problem] keys SYSTEM reads")
+        .flag("list-planners", "list the [planner] names and their variants")
+        .positionals(1);
+    kinosteer::tools::ParsedCommandLine args;
+    try
     {
-        const std::string a = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc)
-                usage(a + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--help" || a == "-h")
-        {
-            std::cout << kUsage;
-            return 0;
-        }
-        else if (a == "--output")
-            output = value();
-        else if (a == "--resource-path")
-            opt.resourcePath = value();
-        else if (a == "--plugin-path")
-            opt.pluginPath = value();
-        else if (a == "--run-count")
-            opt.runCount = number(a, value());
-        else if (a == "--seed")
-            opt.seed = number(a, value());
-        else if (a == "--jobs")
-            opt.jobs = static_cast<unsigned int>(std::max(1L, number(a, value())));
-        else if (a == "--list-systems")
-            listSystemsWanted = true;
-        else if (a == "--list-keys")
-            listKeysOf = value();
-        else if (a == "--list-planners")
-            listPlannersWanted = true;
-        else if (a == "--check")
-            opt.checkOnly = true;
-        else if (a == "--strict")
-            opt.strict = true;
-        else if (a == "--quiet")
-        {
-            opt.quiet = true;
-            opt.progress = false;
-        }
-        else if (a == "--time-limit")
-        {
-            const std::string v = value();
-            char *end = nullptr;
-            opt.timeLimit = std::strtod(v.c_str(), &end);
-            if (v.empty() || *end != '\0' || !(opt.timeLimit > 0))
-                usage("--time-limit needs a number > 0, got '" + v + "'");
-        }
-        else if (a == "--shard")
-        {
-            const std::string v = value();
-            const auto slash = v.find('/');
-            if (slash == std::string::npos)
-                usage("--shard needs K/N, got '" + v + "'");
-            opt.shardIndex = static_cast<unsigned int>(number(a, v.substr(0, slash)));
-            opt.shardCount = static_cast<unsigned int>(number(a, v.substr(slash + 1)));
-            if (opt.shardCount == 0 || opt.shardIndex >= opt.shardCount)
-                usage("--shard K/N needs 0 <= K < N, got '" + v + "'");
-        }
-        else if (!a.empty() && a[0] == '-')
-            usage("unknown option " + a);
-        else if (config.empty())
-            config = a;
-        else
+        args = line.parse(argc, argv);
+    }
+    catch (const kinosteer::tools::UsageError &e)
+    {
+        if (std::string(e.what()).rfind("unexpected argument", 0) == 0)
             usage("more than one config given");
+        usage(e.what());
+    }
+    if (args.helpWanted())
+    {
+        std::cout << kUsage << "\n" << line.optionTable();
+        return 0;
+    }
+    if (args.versionWanted())
+    {
+        std::cout << kinosteer::tools::versionText("kinosteer_benchmark");
+        return 0;
+    }
+    if (!args.positionals().empty())
+        config = args.positionals().front();
+    output = args.get("output", "");
+    opt.resourcePath = args.get("resource-path", opt.resourcePath);
+    opt.pluginPath = args.get("plugin-path", opt.pluginPath);
+    if (args.has("run-count"))
+        opt.runCount = number("--run-count", args.require("run-count"));
+    if (args.has("seed"))
+        opt.seed = number("--seed", args.require("seed"));
+    if (args.has("jobs"))
+        opt.jobs = static_cast<unsigned int>(std::max(1L, number("--jobs", args.require("jobs"))));
+    listSystemsWanted = args.has("list-systems");
+    listKeysOf = args.get("list-keys", "");
+    if (args.has("list-keys") && listKeysOf.empty())
+        usage("--list-keys needs a system name");
+    listPlannersWanted = args.has("list-planners");
+    opt.checkOnly = args.has("check");
+    opt.strict = args.has("strict");
+    if (args.has("quiet"))
+    {
+        opt.quiet = true;
+        opt.progress = false;
+    }
+    if (args.has("time-limit"))
+    {
+        const std::string v = args.require("time-limit");
+        if (kinosteer::parseDouble(v, opt.timeLimit) != kinosteer::ParsedNumber::Ok || !(opt.timeLimit > 0))
+            usage("--time-limit needs a number > 0, got '" + v + "'");
+    }
+    if (args.has("shard"))
+    {
+        const std::string v = args.require("shard");
+        const auto slash = v.find('/');
+        if (slash == std::string::npos)
+            usage("--shard needs K/N, got '" + v + "'");
+        opt.shardIndex = static_cast<unsigned int>(number("--shard", v.substr(0, slash)));
+        opt.shardCount = static_cast<unsigned int>(number("--shard", v.substr(slash + 1)));
+        if (opt.shardCount == 0 || opt.shardIndex >= opt.shardCount)
+            usage("--shard K/N needs 0 <= K < N, got '" + v + "'");
     }
     try
     {

@@ -10,13 +10,14 @@
 
 #include "harness/BenchmarkLogReader.h"
 #include "harness/Report.h"
+#include "CommandLine.h"
 
 using namespace kinosteer::harness;
 
 namespace
 {
     const char *kUsage =
-        "usage: kinosteer_report LOG... [--output DIR]\n"
+        "usage: kinosteer_report LOG... [--output DIR] [--help] [--version]\n"
         "Rebuilds DIR/report.html and DIR/summary.json from OMPL benchmark logs written by\n"
         "kinosteer_benchmark. One log: its report (the world is drawn from LOG's sidecar\n"
         "STEM.paths when present). Several logs: a comparison, one column group per log, labelled\n"
@@ -26,33 +27,35 @@ namespace
     [[noreturn]] void usage(const std::string &msg)
     {
         std::cerr << "kinosteer_report: " << msg << "\n\n" << kUsage;
-        std::exit(2);
+        std::exit(kinosteer::tools::kUsageExitCode);
     }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    std::vector<std::string> logs;
-    std::string output;
-    for (int i = 1; i < argc; ++i)
+    kinosteer::tools::CommandLine line("kinosteer_report");
+    line.option("output", "DIR", "where report.html and summary.json go").positionals();
+    kinosteer::tools::ParsedCommandLine args;
+    try
     {
-        const std::string a = argv[i];
-        if (a == "--help" || a == "-h")
-        {
-            std::cout << kUsage;
-            return 0;
-        }
-        else if (a == "--output")
-        {
-            if (i + 1 >= argc)
-                usage("--output needs a value");
-            output = argv[++i];
-        }
-        else if (!a.empty() && a[0] == '-')
-            usage("unknown option " + a);
-        else
-            logs.push_back(a);
+        args = line.parse(argc, argv);
     }
+    catch (const kinosteer::tools::UsageError &e)
+    {
+        usage(e.what());
+    }
+    if (args.helpWanted())
+    {
+        std::cout << kUsage << "\n" << line.optionTable();
+        return 0;
+    }
+    if (args.versionWanted())
+    {
+        std::cout << kinosteer::tools::versionText("kinosteer_report");
+        return 0;
+    }
+    const std::vector<std::string> logs = args.positionals();
+    std::string output = args.get("output", "");
     if (logs.empty())
         usage("no benchmark log given");
     try

@@ -48,3 +48,67 @@ if(TARGET kinosteer_analyze)
   kinosteer_cli_test(unknown_command 2 "" "unknown command 'frobnicate'" frobnicate)
   kinosteer_cli_test(help 0 "steer" "" help)
 endif()
+
+# The one JSON writer (parsed back by Python's json module) and numbers under a German locale.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+kinosteer_add_test(cli_Json_test SOURCES Json_test.cpp LABELS cli)
+target_compile_definitions(cli_Json_test PRIVATE KINOSTEER_PYTHON="${Python3_EXECUTABLE}")
+kinosteer_add_test(cli_Locale_test SOURCES Locale_test.cpp LABELS cli)
+
+# The shared command-line layer, in every tool: --version, --help, --k=v as --k v, unknown
+# options named with usage exit code 2.
+foreach(_tool kinosteer_analyze kinosteer_benchmark kinosteer_report kinosteer_demo)
+  if(TARGET ${_tool})
+    add_test(NAME cli_${_tool}_version COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:${_tool}>@@--version
+             -DEXPECT_RC=0 "-DEXPECT_STDOUT=^${_tool} [0-9.]+ \\(Kinosteer [0-9.]+, OMPL 1\\.5\\.2\\)\n$"
+             -P ${KINOSTEER_CLI_CHECK})
+    add_test(NAME cli_${_tool}_unknown_option COMMAND ${CMAKE_COMMAND}
+             -DCOMMAND=$<TARGET_FILE:${_tool}>@@--frobnicate=3 -DEXPECT_RC=2 "-DEXPECT_STDERR=unknown option --frobnicate"
+             -P ${KINOSTEER_CLI_CHECK})
+    set_tests_properties(cli_${_tool}_version cli_${_tool}_unknown_option PROPERTIES LABELS cli)
+  endif()
+endforeach()
+foreach(_tool kinosteer_benchmark kinosteer_report kinosteer_demo)
+  if(TARGET ${_tool})
+    add_test(NAME cli_${_tool}_help COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:${_tool}>@@--help
+             -DEXPECT_RC=0 "-DEXPECT_STDOUT=usage: ${_tool}.*--version" -P ${KINOSTEER_CLI_CHECK})
+    set_tests_properties(cli_${_tool}_help PROPERTIES LABELS cli)
+  endif()
+endforeach()
+if(TARGET kinosteer_analyze)
+  kinosteer_cli_test(steer_equals_form 0 "\"word\":\"L\\+S\\+R\\+\",\"cost\":4.14159265358979" ""
+    steer --system=dubins --from=0,0,0 --to=2,3,0 --json)
+  kinosteer_cli_test(steer_negative_values 0 "\"turning_radius\":2,.*\"cusps\":" ""
+    steer --system reeds_shepp --from -1,-2,-0.5 --to=-3,4,-1 --radius=2 --json)
+  kinosteer_cli_test(flag_with_value 2 "" "option --json takes no value"
+    steer --system dubins --from 0,0,0 --to 2,3,0 --json=1)
+  kinosteer_cli_test(option_twice 2 "" "option --from given twice"
+    steer --system dubins --from 0,0,0 --from=1,0,0 --to 2,3,0)
+  kinosteer_cli_test(missing_value 2 "" "option --to needs a value"
+    steer --system dubins --from 0,0,0 --to)
+  kinosteer_cli_test(no_abbreviation 2 "" "unknown option --rad"
+    steer --system dubins --from 0,0,0 --to 2,3,0 --rad 2)
+  kinosteer_cli_test(stray_argument 2 "" "unexpected argument 'extra'"
+    steer --system dubins --from 0,0,0 --to 2,3,0 extra)
+  kinosteer_cli_test(command_help 0 "usage: kinosteer_analyze steer" "" steer --help)
+endif()
+if(TARGET kinosteer_benchmark)
+  # --k=v reaches the same option as --k v: a bad shard is named either way.
+  add_test(NAME cli_kinosteer_benchmark_equals_form COMMAND ${CMAKE_COMMAND}
+           -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@x.cfg@@--shard=3/2 -DEXPECT_RC=2
+           "-DEXPECT_STDERR=--shard K/N needs 0 <= K < N, got '3/2'" -P ${KINOSTEER_CLI_CHECK})
+  add_test(NAME cli_kinosteer_benchmark_two_configs COMMAND ${CMAKE_COMMAND}
+           -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@a.cfg@@b.cfg -DEXPECT_RC=2
+           "-DEXPECT_STDERR=more than one config given" -P ${KINOSTEER_CLI_CHECK})
+  add_test(NAME cli_kinosteer_benchmark_bad_time COMMAND ${CMAKE_COMMAND}
+           -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@x.cfg@@--time-limit=0,5 -DEXPECT_RC=2
+           "-DEXPECT_STDERR=--time-limit needs a number > 0, got '0,5'" -P ${KINOSTEER_CLI_CHECK})
+  set_tests_properties(cli_kinosteer_benchmark_equals_form cli_kinosteer_benchmark_two_configs
+                       cli_kinosteer_benchmark_bad_time PROPERTIES LABELS cli)
+endif()
+if(TARGET kinosteer_demo)
+  add_test(NAME cli_kinosteer_demo_bad_time COMMAND ${CMAKE_COMMAND}
+           -DCOMMAND=$<TARGET_FILE:kinosteer_demo>@@--time=-1 -DEXPECT_RC=2
+           "-DEXPECT_STDERR=--time must be a number > 0, got '-1'" -P ${KINOSTEER_CLI_CHECK})
+  set_tests_properties(cli_kinosteer_demo_bad_time PROPERTIES LABELS cli)
+endif()
