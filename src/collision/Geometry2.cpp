@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "kinosteer/steering/Angle.h"
+#include "detail/Pose2Fast.h"
 
 namespace kinosteer::collision
 {
@@ -213,15 +214,6 @@ namespace kinosteer::collision
         Vec2 perp(Vec2 v) { return {-v.y, v.x}; }
         /// @p v turned by the angle whose cosine and sine are @p c, @p s.
         Vec2 turn(Vec2 v, double c, double s) { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
-        double sincOf(double x)
-        {
-            if (std::fabs(x) < 1e-4)
-            {
-                const double x2 = x * x;
-                return 1.0 - x2 / 6.0 * (1.0 - x2 / 20.0);
-            }
-            return std::sin(x) / x;
-        }
         /// tan(x/2)/x, robust as x → 0 (= 1/2 + x²/24 + …); |x| < π.
         double tanHalfOver(double x)
         {
@@ -349,12 +341,8 @@ namespace kinosteer::collision
 
     Pose2 RigidSweep2::poseAt(double tau) const
     {
-        const double psi = omega * tau;
-        // ∫₀^τ R(ωs) ds = τ·[[sinc ψ, −h], [h, sinc ψ]] with h = (1 − cos ψ)/ψ = sin(ψ/2)·sinc(ψ/2)
-        const double sc = sincOf(psi), h = std::sin(0.5 * psi) * sincOf(0.5 * psi);
-        const double bx = tau * (vx * sc - vy * h), by = tau * (vx * h + vy * sc);
-        const double c = std::cos(start.theta), s = std::sin(start.theta);
-        return Pose2{start.x + c * bx - s * by, start.y + s * bx + c * by, start.theta + psi};
+        // The twist (vx, vy, ω) held for τ: detail::advanceTwist, the library's one arc form.
+        return detail::advanceTwist(start, vx * tau, vy * tau, omega * tau);
     }
 
     Vec2 RigidSweep2::velocityAt(Vec2 body, double tau) const

@@ -73,10 +73,7 @@ namespace kinosteer::collision
     Pose2 TwistTraversal::pose(double t) const
     {
         t = std::clamp(t, 0.0, duration_);
-        const double dth = omega_ * t;
-        const double chord = v_ * t * detail::sinc(0.5 * dth);
-        const double dir = start_.theta + 0.5 * dth;
-        return Pose2{start_.x + chord * std::cos(dir), start_.y + chord * std::sin(dir), start_.theta + dth};
+        return detail::advanceTwist(start_, v_ * t, 0.0, omega_ * t);
     }
 
     SpeedBound TwistTraversal::speedBound(double) const

@@ -42,13 +42,8 @@ namespace kinosteer
     {
         if (!c.steered)
         {
-            const double v = c.values[0];
-            const double w = c.values[1];
-            const double kappa = v != 0.0 ? w / v : 0.0;
-            if (v == 0.0 || !std::isfinite(kappa))
-                // Turn in place (|v| too small for κ = ω/v to be finite moves < 1e-290 m).
-                return Pose2{pose.x, pose.y, pose.theta + w * duration};
-            return detail::advanceArc(pose, kappa, v * duration);
+            // The constant twist (v, ω): exact for any duration, a turn in place for v = 0.
+            return detail::advanceTwist(pose, c.values[0] * duration, 0.0, c.values[1] * duration);
         }
         const SinusoidManeuver &m = c.maneuver;
         const double total = m.duration();

@@ -1,6 +1,6 @@
 #include "kinosteer/steering/CarPath.h"
 
-#include "detail/FastMath.h"
+#include "detail/Pose2Fast.h"
 
 #include <cmath>
 
@@ -87,13 +87,10 @@ namespace kinosteer
     {
         if (!(s > 0.0))
             return start;
-        // The heading's cos/sin are carried from segment to segment, so each arc costs one
-        // sin/(1 − cos) of its turning angle d instead of two sin/cos (advanceArc): an arc of
-        // signed radius r = ±ρ moves the car by r·(c·sin d − s·(1 − cos d), s·sin d + c·(1 − cos d))
-        // and rotates (c, s) by d. 1 − cos d is computed without cancellation, so short arcs
-        // keep full relative accuracy.
-        double x = start.x, y = start.y, theta = start.theta, sn, cs;
-        fastSinCos(theta, sn, cs);
+        // The frame (the heading's cos/sin) is carried from segment to segment, so each arc
+        // costs one sin/(1 − cos) of its turning angle (detail::advanceTwist).
+        detail::Frame2 f = detail::frameOf(start);
+        const double kappa = 1.0 / path.radius;  // curvature(i) without a division per segment
         for (std::size_t i = 0; i < path.count; ++i)
         {
             const double l = path.segments[i].length;
@@ -101,29 +98,12 @@ namespace kinosteer
             const bool last = s < al;
             const double ls = last ? (l < 0.0 ? -s : s) : l;
             const SegmentType type = path.segments[i].type;
-            if (type == SegmentType::Straight)
-            {
-                x += ls * cs;
-                y += ls * sn;
-            }
-            else
-            {
-                const double r = type == SegmentType::Left ? path.radius : -path.radius;
-                const double d = ls / r;
-                double sd, od;
-                sinOmcAny(d, sd, od);
-                const double dc = cs * od + sn * sd;  // cos θ − cos(θ + d)
-                const double ds = cs * sd - sn * od;  // sin(θ + d) − sin θ
-                x += r * ds;
-                y += r * dc;
-                theta += d;
-                cs -= dc;
-                sn += ds;
-            }
+            const double k = type == SegmentType::Left ? kappa : (type == SegmentType::Right ? -kappa : 0.0);
+            detail::advanceTwist(f, ls, 0.0, k * ls);
             if (last)
-                return Pose2{x, y, theta};
+                return f.pose();
             s -= al;
         }
-        return Pose2{x, y, theta};
+        return f.pose();
     }
 }  // namespace kinosteer

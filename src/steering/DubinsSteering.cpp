@@ -166,70 +166,9 @@ namespace kinosteer
             return r;
         }
 
-        /// Receives candidate words (normalized lengths t, u, v ≥ 0) and keeps the best.
-        struct BestSink
-        {
-            double best = std::numeric_limits<double>::infinity();
-            /// best plus the snap penalty of its word: what later words are compared with.
-            double rank = std::numeric_limits<double>::infinity();
-            DubinsWord word{};
-            double t = 0, u = 0, v = 0;
-
-            bool worth(double lowerBound) const { return lowerBound < rank; }
-            /// @p snapped: how far (normalized, see snapArc) the word's arcs were snapped.
-            void add(DubinsWord w, double t_, double u_, double v_, double snapped = 0.0)
-            {
-                const double l = t_ + u_ + v_;
-                const double r = l + kSnapPenalty * snapped;
-                if (r < rank)
-                {
-                    best = l;
-                    rank = r;
-                    word = w;
-                    t = t_;
-                    u = u_;
-                    v = v_;
-                }
-            }
-        };
-
-        /// Collects every candidate.
-        struct AllSink
-        {
-            struct Item
-            {
-                DubinsWord word;
-                double t, u, v;
-            };
-            std::array<Item, 6> items{};
-            std::size_t n = 0;
-
-            bool worth(double) const { return true; }
-            void add(DubinsWord w, double t, double u, double v, double = 0.0) { items[n++] = Item{w, t, u, v}; }
-        };
-
-        /// One CSC word's geometry before any arctangent: the straight length u, its cheap
-        /// lower bound on the word length, and what is needed to finish it.
-        struct CscWord
-        {
-            DubinsWord word;
-            double lowerBound;
-            double u;
-            double cx, cy;  // the vector whose angle is the first arc t (before wrapping)
-            double phi;     // the goal heading in this word's (possibly mirrored) frame
-            bool inner;     // LSR/RSL: v = t − φ; else v = φ − t
-        };
-
         /// Lower bounds on t + v, from t ± v ≡ φ (mod 2π) with t, v ≥ 0, minus a margin that
         /// keeps them below any snapped (kArcSnap) solution. Used only to skip words.
         constexpr double kBoundMargin = 1e-9;
-
-        /// @p phi ∈ [−π, π] (normalize() wraps it), so φ mod 2π needs one test.
-        inline double outerTurnBound(double phi)
-        {
-            const double w = phi < 0.0 ? phi + kTwoPi : phi;
-            return w > kTwoPi - kBoundMargin ? 0.0 : std::max(0.0, w - kBoundMargin);
-        }
 
         /// Relative margin of the sign tests in outerLengthBySigns: outside it no angle of the
         /// LSL/RSR word is within 1e-9 rad of a wrap boundary, so no arc is snapped (kArcSnap
@@ -256,102 +195,22 @@ namespace kinosteer
             return u + (tFirst ? w : w + kTwoPi);
         }
 
-        /// Evaluates the words, cheapest lower bound first, skipping those that cannot win.
-        /// sphi = sin φ, omc = 1 − cos φ = 2 sin²(φ/2) (computed without cancellation).
-        template <class Sink>
-        inline void evaluateAll(double x, double y, double phi, double sphi, double omc, Sink &sink)
-        {
-            const double absPhi = std::max(0.0, std::fabs(wrapPi(phi)) - kBoundMargin);
-            const Snaps sn(problemScale(x, y, phi));
-            const double slack = sn.tangent;
-            CscWord w[4];
-            std::size_t n = 0;
-            // Left/right circle centre vectors: A (LSL), A' (RSR, mirrored goal (x, −y, −φ)).
-            const double ax = x - sphi, ay = y - omc;
-            const double rax = x + sphi, ray = -y - omc;
-            const double a = std::sqrt(ax * ax + ay * ay);
-            const double ra = std::sqrt(rax * rax + ray * ray);
-            w[n++] = CscWord{DubinsWord::LSL, a + outerTurnBound(phi), a, ax, ay, phi, false};
-            w[n++] = CscWord{DubinsWord::RSR, ra + outerTurnBound(-phi), ra, rax, ray, -phi, false};
-            // Inner tangents: B = (x + sin φ, w − 2), w = y + 1 − cos φ, u² = B_x² + w(w − 4)
-            // (free of the cancellation in |B|² − 4). The first arc is ∠B + atan2(2, u) =
-            // ∠(B·(u + 2i)), one arctangent.
-            {
-                const double islack = innerSlack(x, y, sphi, omc);
-                const double bx = x + sphi, wl = y + omc, by = wl - 2.0;
-                const double u2 = bx * bx + wl * (wl - 4.0);
-                if (u2 >= -islack)
-                {
-                    const double u = innerStraight(u2, slack);
-                    w[n++] = CscWord{DubinsWord::LSR, u + absPhi, u, bx * u - 2.0 * by, by * u + 2.0 * bx, phi, true};
-                }
-                const double rbx = x - sphi, rwl = -y + omc, rby = rwl - 2.0;
-                const double ru2 = rbx * rbx + rwl * (rwl - 4.0);
-                if (ru2 >= -islack)
-                {
-                    const double u = innerStraight(ru2, slack);
-                    w[n++] =
-                        CscWord{DubinsWord::RSL, u + absPhi, u, rbx * u - 2.0 * rby, rby * u + 2.0 * rbx, -phi, true};
-                }
-            }
-            // The word with the cheapest bound first: it usually wins, and the others'
-            // bounds then skip them.
-            std::size_t first = 0;
-            for (std::size_t i = 1; i < n; ++i)
-                if (w[i].lowerBound < w[first].lowerBound)
-                    first = i;
-            for (std::size_t i = 0; i < n; ++i)
-            {
-                const CscWord &c = w[i == 0 ? first : (i == first ? 0 : i)];
-                if (!sink.worth(c.lowerBound))
-                    continue;  // later words have larger bounds, but the sink may collect all
-                double t, u = c.u, snapped = 0.0;
-                if (!c.inner && c.u < sn.tinyStraight)
-                    t = u = 0.0;  // coincident circles: the word is one arc (kTinyStraight)
-                else
-                    t = snapArc(fastAtan2(c.cy, c.cx), sn.arc / std::max(1.0, c.u), std::max(1.0, c.u), snapped);
-                const double v = snapArc(c.inner ? t - c.phi : c.phi - t, sn.arc, 1.0, snapped);
-                sink.add(c.word, t, u, v, snapped);
-            }
-            // CCC: a middle circle touching both end circles; its arc p = π + 2δ ≥ π,
-            // δ = atan2(√(4 − |A|²/4), |A|/2); t = ∠A + δ + π/2 = ∠(A·(|A|/2 + i h)) + π/2.
-            if (!sink.worth(kPi))
-                return;
-            const double side[2][3] = {{ax, ay, a}, {rax, ray, ra}};
-            for (int k = 0; k < 2; ++k)
-            {
-                const double cx = side[k][0], cy = side[k][1], d = side[k][2];
-                if (d > 4.0 + slack)
-                    continue;
-                const double h = std::sqrt(std::max(0.0, 4.0 - 0.25 * d * d));
-                const double delta = fastAtan2(h, 0.5 * d);
-                const double p = kPi + 2.0 * delta;
-                if (!sink.worth(p))
-                    continue;
-                const double re = cx * 0.5 * d - cy * h, im = cy * 0.5 * d + cx * h;
-                double snapped = 0.0;
-                const double t = snapArc(fastAtan2(re, -im), 0.25 * sn.arc, 4.0, snapped);
-                const double ph = k == 0 ? phi : -phi;
-                const double v = snapArc(ph - t + p, sn.arc, 1.0, snapped);
-                sink.add(k == 0 ? DubinsWord::LRL : DubinsWord::RLR, t, p, v, snapped);
-            }
-        }
-
         /// The winning word of shortestWord(), when the caller wants the path (solve()).
         struct Winner
         {
             DubinsWord word{DubinsWord::LSL};
             double t = 0, u = 0, v = 0;
             /// An outer word whose length came from sign tests: t and v are computed from
-            /// (cx, cy) and φ only if it wins (finishOuter).
+            /// (cx, cy) and φ only if it wins (outerArcs).
             bool deferred = false;
             double cx = 0, cy = 0, phi = 0;
-            double scale = 1.0;  ///< problemScale of the goal, for finishOuter's snaps
+            double scale = 1.0;  ///< problemScale of the goal, for outerArcs' snaps
         };
 
-        /// The arcs of an outer-tangent word, exactly as evaluateAll computes them (a straight
-        /// below the tiny-straight threshold is dropped: see kTinyStraight).
-        inline void finishOuter(double cx, double cy, double &u, double ph, const Snaps &sn, double &t, double &v)
+        /// The arcs t, v of an outer-tangent word from its centre vector (cx, cy), straight @p u
+        /// and goal heading @p ph (a straight below the tiny-straight threshold is dropped: see
+        /// kTinyStraight, then u = 0 and t = 0). Returns how far the arcs were snapped (snapArc).
+        inline double outerArcs(double cx, double cy, double &u, double ph, const Snaps &sn, double &t, double &v)
         {
             double snapped = 0.0;
             const bool tiny = u < sn.tinyStraight;
@@ -359,27 +218,128 @@ namespace kinosteer
             if (tiny)
                 u = 0.0;
             v = snapArc(ph - t, sn.arc, 1.0, snapped);
+            return snapped;
         }
 
-        /// The shortest word: the same words, bounds, snapping and snap penalty as
-        /// evaluateAll with a BestSink, without its bookkeeping. LSL and RSR come first:
-        /// their lengths need no arctangent (outerLengthBySigns) and are exact, so they are
-        /// the tightest upper bound against which the inner-tangent words (one arctangent
-        /// each) and the CCC words are pruned. Returns the length; with @p win (solve())
-        /// also the word and its arcs (one more arctangent if an outer word wins).
-        template <bool kTrack>
-        inline double shortestWord(double x, double y, double phi, double sphi, double omc, Winner *win)
+        /// The one evaluation of the six Dubins words (Dubins 1957; Shkel & Lumelsky 2001 for
+        /// the closed forms) for a goal (x, y, φ) in the start's frame, normalized by ρ, with
+        /// sphi = sin φ and omc = 1 − cos φ = 2 sin²(φ/2) (computed without cancellation). Each
+        /// word's length (t + u + v, its arcs snapped by snapArc) is handed to @p sink:
+        /// - `double rank() const`: a word whose cheap lower bound is not below it is skipped
+        ///   (+∞: every word is evaluated);
+        /// - `void add(DubinsWord, double t, double u, double v, double snapped)`;
+        /// - `static constexpr bool kDeferOuter` and, when it is true,
+        ///   `void addOuter(DubinsWord, double length, double u, double cx, double cy, double ph,
+        ///   double scale)`: an outer word (LSL, RSR) whose length came from the sign tests of
+        ///   outerLengthBySigns, without arctangents; its arcs are outerArcs(cx, cy, u, ph).
+        /// LSL and RSR come first: with deferral their lengths need no arctangent and are exact,
+        /// so they are the tightest bound against which the inner-tangent words (one arctangent
+        /// each, lower bound u + |φ|) and the CCC words (middle arc > π) are pruned.
+        template <class Sink>
+        inline void evaluateWords(double x, double y, double phi, double sphi, double omc, Sink &sink)
         {
-            double best = std::numeric_limits<double>::infinity();
-            double rank = best;  // best + the snap penalty of its word (see BestSink)
             const double scale = problemScale(x, y, phi);
             const Snaps sn(scale);
             const double slack = sn.tangent;
-            const auto consider = [&](double l, double r, DubinsWord w, double t, double u, double v) {
-                if (r < rank)
+            // Outer tangents: A (LSL) and A' (RSR, mirrored goal (x, −y, −φ)).
+            const double ax = x - sphi, ay = y - omc;
+            const double rax = x + sphi, ray = -y - omc;
+            const double a = std::sqrt(ax * ax + ay * ay);
+            const double ra = std::sqrt(rax * rax + ray * ray);
+            const auto outer = [&](DubinsWord w, double cx, double cy, double u, double ph, double sph) {
+                if constexpr (Sink::kDeferOuter)
+                {
+                    const double l = outerLengthBySigns(cx, cy, u, ph, sph, omc);
+                    if (l >= 0.0)
+                    {
+                        sink.addOuter(w, l, u, cx, cy, ph, scale);
+                        return;
+                    }
+                }
+                double t, s = u, v;
+                const double snapped = outerArcs(cx, cy, s, ph, sn, t, v);
+                sink.add(w, t, s, v, snapped);
+            };
+            outer(DubinsWord::LSL, ax, ay, a, phi, sphi);
+            outer(DubinsWord::RSR, rax, ray, ra, -phi, -sphi);
+            // Inner tangents: B = (x + sin φ, w − 2), w = y + 1 − cos φ, u² = B_x² + w(w − 4)
+            // (free of the cancellation in |B|² − 4). The first arc is ∠B + atan2(2, u) =
+            // ∠(B·(u + 2i)), one arctangent; u + |φ| bounds the length from below.
+            const double absPhi = std::max(0.0, std::fabs(phi) - kBoundMargin);
+            const auto inner = [&](DubinsWord w, double bx, double wl, double ph) {
+                const double u2 = bx * bx + wl * (wl - 4.0);
+                // u² ≥ −innerSlack, the slack computed only when u² < 0 (NaN fails both).
+                if (!(u2 >= 0.0) && !(u2 >= -innerSlack(x, y, sphi, omc)))
+                    return;
+                const double u = innerStraight(u2, slack);
+                if (!(u + absPhi < sink.rank()))
+                    return;
+                const double by = wl - 2.0;
+                double snapped = 0.0;
+                const double t = snapArc(fastAtan2(by * u + 2.0 * bx, bx * u - 2.0 * by), sn.arc / std::max(1.0, u),
+                                         std::max(1.0, u), snapped);
+                const double v = snapArc(t - ph, sn.arc, 1.0, snapped);
+                sink.add(w, t, u, v, snapped);
+            };
+            inner(DubinsWord::LSR, x + sphi, y + omc, phi);
+            inner(DubinsWord::RSL, x - sphi, -y + omc, -phi);
+            // CCC: a middle circle touching both end circles; its arc p = π + 2δ ≥ π,
+            // δ = atan2(√(4 − |A|²/4), |A|/2); t = ∠A + δ + π/2 = ∠(A·(|A|/2 + i h)) + π/2.
+            if (!(kPi < sink.rank()))
+                return;
+            const auto ccc = [&](DubinsWord w, double cx, double cy, double d, double ph) {
+                if (d > 4.0 + slack)
+                    return;
+                const double h = std::sqrt(std::max(0.0, 4.0 - 0.25 * d * d));
+                const double p = kPi + 2.0 * fastAtan2(h, 0.5 * d);
+                if (!(p < sink.rank()))
+                    return;
+                const double re = cx * 0.5 * d - cy * h, im = cy * 0.5 * d + cx * h;
+                double snapped = 0.0;
+                const double t = snapArc(fastAtan2(re, -im), 0.25 * sn.arc, 4.0, snapped);
+                const double v = snapArc(ph - t + p, sn.arc, 1.0, snapped);
+                sink.add(w, t, p, v, snapped);
+            };
+            ccc(DubinsWord::LRL, ax, ay, a, phi);
+            ccc(DubinsWord::RLR, rax, ray, ra, -phi);
+        }
+
+        /// The sink of candidates(): every word that exists.
+        struct AllSink
+        {
+            static constexpr bool kDeferOuter = false;
+            struct Item
+            {
+                DubinsWord word;
+                double t, u, v;
+            };
+            std::array<Item, 6> items{};
+            std::size_t n = 0;
+
+            double rank() const { return std::numeric_limits<double>::infinity(); }
+            void add(DubinsWord w, double t, double u, double v, double) { items[n++] = Item{w, t, u, v}; }
+            void addOuter(DubinsWord, double, double, double, double, double, double) {}
+        };
+
+        /// The sink of shortestWord(): keeps the best word. A snapped word is ranked
+        /// kSnapPenalty·snapped longer (its reported length is unchanged).
+        template <bool kTrack>
+        struct ShortestSink
+        {
+            static constexpr bool kDeferOuter = true;
+            double best = std::numeric_limits<double>::infinity();
+            double rank_ = std::numeric_limits<double>::infinity();  ///< best + its snap penalty
+            Winner *win = nullptr;
+
+            double rank() const { return rank_; }
+            void add(DubinsWord w, double t, double u, double v, double snapped)
+            {
+                const double l = t + u + v;
+                const double r = l + kSnapPenalty * snapped;
+                if (r < rank_)
                 {
                     best = l;
-                    rank = r;
+                    rank_ = r;
                     if constexpr (kTrack)
                     {
                         win->word = w;
@@ -389,87 +349,39 @@ namespace kinosteer
                         win->deferred = false;
                     }
                 }
-            };
-            // Outer tangents: A (LSL) and A' (RSR, mirrored goal (x, −y, −φ)).
-            const double ax = x - sphi, ay = y - omc;
-            const double rax = x + sphi, ray = -y - omc;
-            const double a = std::sqrt(ax * ax + ay * ay);
-            const double ra = std::sqrt(rax * rax + ray * ray);
-            const auto outer = [&](DubinsWord w, double cx, double cy, double u, double ph, double sph) {
-                const double l = outerLengthBySigns(cx, cy, u, ph, sph, omc);
-                if (l >= 0.0)
-                {
-                    if (l < rank)
-                    {
-                        best = rank = l;
-                        if constexpr (kTrack)
-                        {
-                            win->word = w;
-                            win->u = u;
-                            win->deferred = true;
-                            win->cx = cx;
-                            win->cy = cy;
-                            win->phi = ph;
-                            win->scale = scale;
-                        }
-                    }
-                    return;
-                }
-                double snapped = 0.0;
-                const bool tiny = u < sn.tinyStraight;  // one arc, no straight (kTinyStraight)
-                const double t =
-                    tiny ? 0.0 : snapArc(fastAtan2(cy, cx), sn.arc / std::max(1.0, u), std::max(1.0, u), snapped);
-                const double s = tiny ? 0.0 : u;
-                const double v = snapArc(ph - t, sn.arc, 1.0, snapped);
-                const double len = t + s + v;
-                consider(len, len + kSnapPenalty * snapped, w, t, s, v);
-            };
-            outer(DubinsWord::LSL, ax, ay, a, phi, sphi);
-            outer(DubinsWord::RSR, rax, ray, ra, -phi, -sphi);
-            // Inner tangents (see evaluateAll): u + |φ| bounds the length from below.
-            const double absPhi = std::max(0.0, std::fabs(phi) - kBoundMargin);
-            const auto inner = [&](DubinsWord w, double bx, double wl, double ph) {
-                const double u2 = bx * bx + wl * (wl - 4.0);
-                // u² ≥ −innerSlack, the slack computed only when u² < 0 (NaN fails both).
-                if (!(u2 >= 0.0) && !(u2 >= -innerSlack(x, y, sphi, omc)))
-                    return;
-                const double u = innerStraight(u2, slack);
-                if (!(u + absPhi < rank))
-                    return;
-                const double by = wl - 2.0;
-                double snapped = 0.0;
-                const double t = snapArc(fastAtan2(by * u + 2.0 * bx, bx * u - 2.0 * by), sn.arc / std::max(1.0, u),
-                                         std::max(1.0, u), snapped);
-                const double v = snapArc(t - ph, sn.arc, 1.0, snapped);
-                const double len = t + u + v;
-                consider(len, len + kSnapPenalty * snapped, w, t, u, v);
-            };
-            inner(DubinsWord::LSR, x + sphi, y + omc, phi);
-            inner(DubinsWord::RSL, x - sphi, -y + omc, -phi);
-            // CCC (see evaluateAll): the middle arc p > π.
-            if (kPi < rank)
-            {
-                const auto ccc = [&](DubinsWord w, double cx, double cy, double d, double ph) {
-                    if (d > 4.0 + slack)
-                        return;
-                    const double h = std::sqrt(std::max(0.0, 4.0 - 0.25 * d * d));
-                    const double p = kPi + 2.0 * fastAtan2(h, 0.5 * d);
-                    if (!(p < rank))
-                        return;
-                    const double re = cx * 0.5 * d - cy * h, im = cy * 0.5 * d + cx * h;
-                    double snapped = 0.0;
-                    const double t = snapArc(fastAtan2(re, -im), 0.25 * sn.arc, 4.0, snapped);
-                    const double v = snapArc(ph - t + p, sn.arc, 1.0, snapped);
-                    const double len = t + p + v;
-                    consider(len, len + kSnapPenalty * snapped, w, t, p, v);
-                };
-                ccc(DubinsWord::LRL, ax, ay, a, phi);
-                ccc(DubinsWord::RLR, rax, ray, ra, -phi);
             }
+            void addOuter(DubinsWord w, double l, double u, double cx, double cy, double ph, double scale)
+            {
+                if (l < rank_)
+                {
+                    best = rank_ = l;
+                    if constexpr (kTrack)
+                    {
+                        win->word = w;
+                        win->u = u;
+                        win->deferred = true;
+                        win->cx = cx;
+                        win->cy = cy;
+                        win->phi = ph;
+                        win->scale = scale;
+                    }
+                }
+            }
+        };
+
+        /// The shortest word (evaluateWords with ShortestSink). Returns the length; with
+        /// @p win (solve()) also the word and its arcs (one more arctangent if an outer word
+        /// won on its sign-test length).
+        template <bool kTrack>
+        inline double shortestWord(double x, double y, double phi, double sphi, double omc, Winner *win)
+        {
+            ShortestSink<kTrack> sink;
+            sink.win = win;
+            evaluateWords(x, y, phi, sphi, omc, sink);
             if constexpr (kTrack)
                 if (win->deferred)
-                    finishOuter(win->cx, win->cy, win->u, win->phi, Snaps(win->scale), win->t, win->v);
-            return best;
+                    outerArcs(win->cx, win->cy, win->u, win->phi, Snaps(win->scale), win->t, win->v);
+            return sink.best;
         }
 
         CarPath makePath(DubinsWord w, double t, double u, double v, double rho)
@@ -556,7 +468,7 @@ namespace kinosteer
             return 1;
         }
         AllSink sink;
-        evaluateAll(l.x, l.y, l.phi, l.sphi, l.omc, sink);
+        evaluateWords(l.x, l.y, l.phi, l.sphi, l.omc, sink);
         for (std::size_t i = 0; i < sink.n; ++i)
         {
             const auto &it = sink.items[i];

@@ -1,12 +1,16 @@
 // poseAlong (heading cos/sin carried from segment to segment, one sin/(1 − cos) per arc)
-// against segment-by-segment advanceArc and against long double integration of the same path.
+// against segment-by-segment advanceArc and against long double integration of the same path;
+// the library's one arc closed form (detail::advanceTwist) against the exact integral.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <random>
 
 #include "TestSeed.h"
+#include "detail/Pose2Fast.h"
 #include "kinosteer/steering/CarPath.h"
 
 using namespace kinosteer;
@@ -110,4 +114,90 @@ TEST(CarPath, PoseAlongClampsAndKeepsTinyArcsExact)
     EXPECT_NEAR(end.x, ref.x, 1e-14);
     EXPECT_NEAR(end.y, ref.y, 1e-14);
     EXPECT_NEAR(end.theta, ref.theta, 1e-15);
+}
+
+// --- The one arc closed form (detail::advanceTwist): every arc and twist of the library goes
+// through it (advanceArc, poseAlong, the collision traversals and swept regions, the propagators).
+
+namespace
+{
+    /// ∫₀¹ R(θ + d·u)·(bx, by) du in long double, from the product forms
+    /// sin(θ + d) − sin θ = 2 cos(θ + d/2) sin(d/2) and cos θ − cos(θ + d) = 2 sin(θ + d/2) sin(d/2)
+    /// (no cancellation for small d).
+    Pose2 referenceTwist(const Pose2 &p, double bx, double by, double d)
+    {
+        const long double th = p.theta, half = 0.5L * d;
+        long double ci, si;  // ∫ cos(θ + d u) du, ∫ sin(θ + d u) du
+        if (d == 0.0)
+        {
+            ci = std::cos(th);
+            si = std::sin(th);
+        }
+        else
+        {
+            const long double k = std::sin(half) / half;
+            ci = std::cos(th + half) * k;
+            si = std::sin(th + half) * k;
+        }
+        const long double x = p.x + ci * bx - si * by;
+        const long double y = p.y + si * bx + ci * by;
+        return Pose2{static_cast<double>(x), static_cast<double>(y), p.theta + d};
+    }
+}  // namespace
+
+TEST(ArcClosedForm, TwistMatchesTheExactIntegral)
+{
+    std::mt19937_64 rng(test::seed(106));
+    std::uniform_real_distribution<double> pos(-50.0, 50.0), ang(-kPi, kPi), body(-5.0, 5.0), turn(-8.0, 8.0),
+        e(-15.0, 0.0);
+    const double special[] = {0.0, 1e-300, 1e-12, -1e-9, 1e-5, -1e-3, kPi, -kPi, 2.0 * kPi, 7.5};
+    double worst = 0.0;
+    for (std::size_t i = 0; i < test::scaled(100000); ++i)
+    {
+        const Pose2 p{pos(rng), pos(rng), ang(rng)};
+        const double bx = body(rng), by = i % 3 == 0 ? 0.0 : body(rng);
+        double d = i % 4 == 0 ? special[i / 4 % 10] : (i % 4 == 1 ? std::pow(10.0, e(rng)) : turn(rng));
+        const Pose2 got = detail::advanceTwist(p, bx, by, d);
+        const Pose2 ref = referenceTwist(p, bx, by, d);
+        const double err = std::hypot(got.x - ref.x, got.y - ref.y);
+        worst = std::max(worst, err);
+        ASSERT_LT(err, 1e-13 * (1.0 + std::fabs(p.x) + std::fabs(p.y) + std::hypot(bx, by)))
+            << "start " << toString(p) << " twist (" << bx << ", " << by << ", " << d << ")";
+        ASSERT_EQ(got.theta, p.theta + d);
+    }
+    std::cout << "[ twist    ] largest position error " << worst << " m\n";
+}
+
+TEST(ArcClosedForm, AdvanceArcIsTheTwistAndFramesCarryTheHeading)
+{
+    std::mt19937_64 rng(test::seed(107));
+    std::uniform_real_distribution<double> pos(-20.0, 20.0), ang(-kPi, kPi), len(-6.0, 6.0), curv(-2.0, 2.0);
+    for (std::size_t i = 0; i < test::scaled(20000); ++i)
+    {
+        const Pose2 p{pos(rng), pos(rng), ang(rng)};
+        const double k = i % 5 == 0 ? 0.0 : curv(rng), s1 = len(rng), s2 = len(rng);
+        // advanceArc is the twist (s, 0, κs), bitwise
+        const Pose2 a = advanceArc(p, k, s1), t = detail::advanceTwist(p, s1, 0.0, k * s1);
+        ASSERT_EQ(a.x, t.x);
+        ASSERT_EQ(a.y, t.y);
+        ASSERT_EQ(a.theta, t.theta);
+        // two arcs of one circle compose (a group action), through a carried frame
+        detail::Frame2 f = detail::frameOf(p);
+        detail::advanceTwist(f, s1, 0.0, k * s1);
+        detail::advanceTwist(f, s2, 0.0, k * s2);
+        const Pose2 once = advanceArc(p, k, s1 + s2);
+        ASSERT_LT(std::hypot(f.x - once.x, f.y - once.y), 1e-12) << "κ = " << k << ", s = " << s1 << " + " << s2;
+        ASSERT_NEAR(f.theta, once.theta, 1e-14);
+        // the carried frame is the heading's cos and sin
+        ASSERT_NEAR(f.c, std::cos(f.theta), 1e-14);  // θ itself is rounded to ~1e-15 at |θ| ≈ 25
+        ASSERT_NEAR(f.s, std::sin(f.theta), 1e-14);
+        // poseAlong of a one-arc path is the same closed form
+        CarPath path;
+        path.radius = 1.0 / 1.5;
+        path.count = 1;
+        path.segments[0] = CarSegment{SegmentType::Left, s1};
+        const Pose2 along = poseAlong(p, path, std::fabs(s1));
+        const Pose2 arc = advanceArc(p, 1.5, s1);
+        ASSERT_LT(std::hypot(along.x - arc.x, along.y - arc.y), 1e-14 * (1.0 + std::fabs(p.x) + std::fabs(p.y)));
+    }
 }

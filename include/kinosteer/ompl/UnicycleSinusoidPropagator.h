@@ -4,7 +4,8 @@
 /// its steering hook (sinusoidal maneuvers) for `control::RRT`, `EST`, `PDST`, `SyclopRRT`.
 ///
 /// * A constant control (v, ω) drives a circular arc (or a straight line, or a turn in
-///   place): kinosteer::advanceArc with κ = ω/v and s = v·Δt; exact for any Δt.
+///   place): the constant twist (v·Δt, 0, ω·Δt) in closed form (the library's one arc form,
+///   the one kinosteer::advanceArc uses); exact for any Δt.
 /// * A steered control (UnicycleControlSpace.h) follows its maneuver. From state q the
 ///   propagator recovers the maneuver time t of q (UnicycleSinusoidSteering::timeOf), and
 ///   applies the maneuver's inputs over [t, t + Δt] to q. The unicycle is left-invariant on
