@@ -8,9 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "kinosteer/steering/DubinsSteering.h"
-#include "kinosteer/steering/SymmetricDubinsSteering.h"
-#include "kinosteer/steering/ReedsSheppSteering.h"
+#include "kinosteer/ompl/SteeringSpaceHooks.h"
 
 namespace kinosteer::collision
 {
@@ -309,19 +307,19 @@ namespace kinosteer::collision
 
     namespace
     {
+        /// The exact car-path traversals of a space that has car paths (CarPathSpace: every
+        /// car space implements it in its own file; a symmetric Dubins path may be a b→a path
+        /// driven in reverse, a CarPath with negative lengths that the traversal follows as it is).
         TraversalFactory carFactoryFor(const ompl::base::SpaceInformationPtr &si)
         {
             const auto *space = si->getStateSpace().get();
-            // DubinsStateSpace (forward or symmetric: its path may be a b→a path driven in
-            // reverse, a CarPath with negative lengths that the traversal follows as it is).
-            if (const auto *sd = dynamic_cast<const SE2SteeringStateSpace<SymmetricDubinsSteering> *>(space))
-                return carTraversalFactory(sd);
-            if (const auto *d = dynamic_cast<const SE2SteeringStateSpace<DubinsSteering> *>(space))
-                return carTraversalFactory(d);
-            if (const auto *rs = dynamic_cast<const SE2SteeringStateSpace<ReedsSheppSteering> *>(space))
-                return carTraversalFactory(rs);
+            if (const auto *car = dynamic_cast<const CarPathSpace *>(space))
+                return [car](const ompl::base::State *a, const ompl::base::State *b) -> std::unique_ptr<PathTraversal> {
+                    return std::make_unique<CarPathTraversal>(poseOf(a), car->carPath(a, b));
+                };
             throw std::invalid_argument("ContinuousMotionValidator: state space '" + space->getName() +
-                                        "' is not a kinosteer Dubins or Reeds–Shepp space; pass a TraversalFactory");
+                                        "' has no car paths (kinosteer::CarPathSpace: the Dubins and Reeds–Shepp "
+                                        "spaces); pass a TraversalFactory");
         }
     }  // namespace
 

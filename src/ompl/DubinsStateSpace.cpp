@@ -3,6 +3,7 @@
 #include <ompl/util/Exception.h>
 #include <ompl/tools/config/MagicConstants.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -75,5 +76,43 @@ namespace kinosteer
         freeState(s2);
         freeState(s3);
         freeState(s4);
+    }
+
+    std::shared_ptr<const InformedBoundModel> DubinsStateSpace::informedBound() const
+    {
+        auto m = std::make_shared<InformedBoundModel>();
+        m->absoluteSlack = kInformedAbsoluteSlack * turningRadius();
+        m->description = "Dubins distance (optimal)";
+        m->raw = [this](const ompl::base::State *a, const ompl::base::State *b) {
+            return steering_.cost(poseOf(a), poseOf(b));
+        };
+        return m;
+    }
+
+    std::optional<std::string> DubinsStateSpace::defaultObjectiveInformedRefusal() const { return std::nullopt; }
+
+    ompl::base::MotionValidatorPtr DubinsStateSpace::makeFootprintMotionValidator(
+        const ompl::base::SpaceInformationPtr &si, const FootprintResolution &res) const
+    {
+        return std::make_shared<SteeringMotionValidator<DubinsStateSpace>>(si, res);
+    }
+
+    std::size_t DubinsStateSpace::carPathAlternatives(const Pose2 &from, const Pose2 &to,
+                                                      CarPathAlternatives &out) const
+    {
+        static_assert(2 * DubinsSteering::kMaxCandidates <= kMaxCarPathAlternatives);
+        std::array<DubinsPath, DubinsSteering::kMaxCandidates> c;
+        std::size_t n = steering_.forward().candidates(from, to, c);
+        for (std::size_t i = 0; i < n; ++i)
+            out[i] = c[i].path;
+        if (!steering_.isSymmetric())
+            return n;
+        const std::size_t m = steering_.forward().candidates(to, from, c);
+        for (std::size_t i = 0; i < m; ++i)
+            out[n + i] = SymmetricDubinsSteering::reversed(c[i]).path;
+        n += m;
+        std::stable_sort(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(n),
+                         [](const CarPath &a, const CarPath &b) { return a.length() < b.length(); });
+        return n;
     }
 }  // namespace kinosteer

@@ -13,14 +13,13 @@
 #include <stdexcept>
 #include <utility>
 
+#include "kinosteer/ompl/SE2SteeringStateSpace.h"
+#include "kinosteer/ompl/SteeringSpaceHooks.h"
 #include "kinosteer/steering/Angle.h"
-#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
-#include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
-#include "kinosteer/ompl/DubinsStateSpace.h"
-#include "kinosteer/ompl/ReedsSheppStateSpace.h"
-#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
-// Derivations of the lower bounds (the table of SteeringInformedSampler.h).
+// Derivations of the lower bounds (the table of SteeringInformedSampler.h). Each space
+// builds its own bound (SteeringSpaceHooks::informedBound(), in the space's own file); this
+// file only samples with it.
 //
 // Chains. A planner's path s → x₁ → … → g is a chain of steering connections; each is a
 // feasible motion of the system, so the chain is one too, and its cost is Σ distance(xₖ, xₖ₊₁).
@@ -70,165 +69,29 @@ namespace ob = ompl::base;
 
 namespace kinosteer
 {
-    namespace detail
+    void InformedBoundModel::coordinates(const ob::State *s, double *q) const
     {
-        /// What the sampler needs of one space: the raw bound (before the slack) and the
-        /// coordinates q it samples directly (see the derivations above).
-        struct SteeringBoundModel
+        if (layout == Layout::Planar)
         {
-            enum class Layout
-            {
-                Planar,   ///< SE(2): q = (x, y), the heading is the rest
-                Velocity  ///< R^{2d} = (p, v): q = v, the positions are the rest
-            };
-            Layout layout{Layout::Planar};
-            unsigned int dimension{2};   ///< of q
-            unsigned int velocityOffset{0};  ///< index of v₀ in a Velocity-layout state (= d)
-            double scale{1.0};           ///< σ (∞: no Euclidean bound)
-            double headingRate{0.0};     ///< ω_max, or 0 when the heading is unbounded
-            double absoluteSlack{0.0};   ///< subtracted from the bound, cost units
-            std::string description;
-            std::function<double(const ob::State *, const ob::State *)> raw;
-
-            void coordinates(const ob::State *s, double *q) const
-            {
-                if (layout == Layout::Planar)
-                {
-                    const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
-                    q[0] = se2->getX();
-                    q[1] = se2->getY();
-                }
-                else
-                {
-                    const double *v = s->as<ob::RealVectorStateSpace::StateType>()->values + velocityOffset;
-                    std::copy(v, v + dimension, q);
-                }
-            }
-        };
-    }  // namespace detail
+            const auto *se2 = s->as<ob::SE2StateSpace::StateType>();
+            q[0] = se2->getX();
+            q[1] = se2->getY();
+        }
+        else
+        {
+            const double *v = s->as<ob::RealVectorStateSpace::StateType>()->values + velocityOffset;
+            std::copy(v, v + dimension, q);
+        }
+    }
 
     namespace
     {
-        using Model = detail::SteeringBoundModel;
+        using Model = InformedBoundModel;
 
-        /// Absolute slack of the exact (optimal-cost) bounds, in units of the problem's length
-        /// scale (ρ for the cars, 1 s for the double integrator): the 1e-12 coincidence level of
-        /// the solvers, so that lb(a, a) = 0 and near-coincident pairs stay below their cost.
-        constexpr double kAbsoluteSlack = 1e-12;
-
-        const char *const kLqrReason =
-            "the LQR double integrator's distance (x - y)^T P (x - y) is a squared norm: a chain of n equal steps "
-            "costs 1/n of the direct connection, so 0 is the only lower bound of a path's cost and every state may "
-            "lie on an improving path";
-
-        template <class T>
-        const T *as(const ob::StateSpace &space)
+        /// The hooks of a Kinosteer space, null for other spaces.
+        const SteeringSpaceHooks *hooksOf(const ob::StateSpace &space)
         {
-            return dynamic_cast<const T *>(&space);
-        }
-
-        template <int D>
-        std::shared_ptr<Model> doubleIntegratorModel(const ob::StateSpace &space)
-        {
-            const auto *di = as<DoubleIntegratorStateSpace<D>>(space);
-            if (!di)
-                return nullptr;
-            auto m = std::make_shared<Model>();
-            const double r = di->steering().energyWeight();
-            m->layout = Model::Layout::Velocity;
-            m->dimension = D;
-            m->velocityOffset = D;
-            m->scale = 1.0 / (2.0 * std::sqrt(r));
-            m->absoluteSlack = kAbsoluteSlack;
-            m->description = "optimal fixed-final-state cost c* (velocities within 2 sqrt(r) |dv| <= c*)";
-            m->raw = [di, r](const ob::State *a, const ob::State *b) {
-                try
-                {
-                    return di->distance(a, b);
-                }
-                catch (const std::logic_error &)
-                {
-                    // The quartic solver can miss the positive root (seen with a near-zero
-                    // linear coefficient, Σ Δ(v₀ + v₁) ≈ 1e-8 of the others); fall back to the
-                    // weaker bound c* ≥ 2√r‖Δv‖, still admissible.
-                    const double *x = a->as<ob::RealVectorStateSpace::StateType>()->values;
-                    const double *y = b->as<ob::RealVectorStateSpace::StateType>()->values;
-                    double dv2 = 0.0;
-                    for (int i = D; i < 2 * D; ++i)
-                        dv2 += (y[i] - x[i]) * (y[i] - x[i]);
-                    return 2.0 * std::sqrt(r * dv2);
-                }
-            };
-            return m;
-        }
-
-        template <int D>
-        bool isLqr(const ob::StateSpace &space)
-        {
-            return as<LqrDoubleIntegratorStateSpace<D>>(space) != nullptr;
-        }
-
-        bool isLqrSpace(const ob::StateSpace &space)
-        {
-            return isLqr<1>(space) || isLqr<2>(space) || isLqr<3>(space);
-        }
-
-        /// The model of a supported Kinosteer space, null for the LQR space and foreign spaces.
-        std::shared_ptr<Model> makeModel(const ob::StateSpace &space)
-        {
-            if (const auto *dub = as<DubinsStateSpace>(space))
-            {
-                auto m = std::make_shared<Model>();
-                m->absoluteSlack = kAbsoluteSlack * dub->turningRadius();
-                m->description = "Dubins distance (optimal)";
-                m->raw = [dub](const ob::State *a, const ob::State *b) {
-                    return dub->steering().cost(poseOf(a), poseOf(b));
-                };
-                return m;
-            }
-            if (const auto *rs = as<ReedsSheppStateSpace>(space))
-            {
-                const double k = std::min(1.0, rs->steering().costWeights().reverseWeight);
-                const ReedsSheppSteering plain(rs->turningRadius());
-                auto m = std::make_shared<Model>();
-                m->scale = k > 0.0 ? 1.0 / k : std::numeric_limits<double>::infinity();
-                m->absoluteSlack = kAbsoluteSlack * rs->turningRadius();
-                m->description = std::to_string(k) + " x unweighted Reeds-Shepp length";
-                m->raw = [plain, k](const ob::State *a, const ob::State *b) {
-                    return k > 0.0 ? k * plain.distance(poseOf(a), poseOf(b)) : 0.0;
-                };
-                return m;
-            }
-            if (const auto *uni = as<UnicycleSinusoidStateSpace>(space))
-            {
-                const double v = uni->steering().vMax(), w = uni->steering().omegaMax();
-                auto m = std::make_shared<Model>();
-                m->scale = v;
-                m->headingRate = w;
-                m->absoluteSlack = kAbsoluteSlack;
-                m->description = "max(|dp| / v_max, |dtheta| / omega_max) (input bounds)";
-                m->raw = [v, w](const ob::State *a, const ob::State *b) {
-                    const Pose2 pa = poseOf(a), pb = poseOf(b);
-                    return std::max(std::hypot(pb.x - pa.x, pb.y - pa.y) / v,
-                                    std::fabs(angleDiff(pa.theta, pb.theta)) / w);
-                };
-                return m;
-            }
-            if (auto m = doubleIntegratorModel<1>(space))
-                return m;
-            if (auto m = doubleIntegratorModel<2>(space))
-                return m;
-            if (auto m = doubleIntegratorModel<3>(space))
-                return m;
-            return nullptr;
-        }
-
-        /// Whether @p space is one of Kinosteer's steering spaces.
-        bool isKinosteerSpace(const ob::StateSpace &space)
-        {
-            return isLqrSpace(space) || as<DubinsStateSpace>(space) || as<ReedsSheppStateSpace>(space) ||
-                   as<UnicycleSinusoidStateSpace>(space) || as<DoubleIntegratorStateSpace<1>>(space) ||
-                   as<DoubleIntegratorStateSpace<2>>(space) || as<DoubleIntegratorStateSpace<3>>(space);
+            return dynamic_cast<const SteeringSpaceHooks *>(&space);
         }
 
         /// What OMPL 1.5.2's PathLengthDirectInfSampler refuses: types other than R^n or unknown
@@ -270,43 +133,15 @@ namespace kinosteer
 
     std::optional<std::string> informedSamplingUnsupported(const ob::StateSpace &space)
     {
-        if (isLqrSpace(space))
-            return std::string(kLqrReason);
-        if (makeModel(space))
-            return std::nullopt;
+        if (const SteeringSpaceHooks *h = hooksOf(space))
+            return h->informedBound() ? std::nullopt : h->informedUnsupportedReason();
         return omplDirectSamplerRefusal(space);
     }
 
     std::optional<std::string> informedSamplingUnsupportedWithDefaultObjective(const ob::StateSpace &space)
     {
-        if (isLqrSpace(space))
-            return std::string(kLqrReason);
-        if (const auto *rs = as<ReedsSheppStateSpace>(space))
-        {
-            const double w = rs->steering().costWeights().reverseWeight;
-            if (w >= 1.0)
-                return std::nullopt;
-            return "Reeds-Shepp with reverse_weight " + std::to_string(w) +
-                   " < 1 costs less than the Euclidean distance that OMPL's PathLengthDirectInfSampler assumes (a "
-                   "straight reverse move of length L costs w L); use kinosteer::SteeringPathLengthObjective";
-        }
-        if (const auto *uni = as<UnicycleSinusoidStateSpace>(space))
-        {
-            const double v = uni->steering().vMax();
-            if (v <= 1.0)
-                return std::nullopt;
-            return "the unicycle's cost is a duration in seconds and v_max = " + std::to_string(v) +
-                   " m/s > 1 m/s covers more metres than seconds, below the Euclidean distance that OMPL's "
-                   "PathLengthDirectInfSampler assumes; use kinosteer::SteeringPathLengthObjective";
-        }
-        if (as<DoubleIntegratorStateSpace<1>>(space) || as<DoubleIntegratorStateSpace<2>>(space) ||
-            as<DoubleIntegratorStateSpace<3>>(space))
-            return std::string("the double integrator's cost tau + r int |u|^2 is not bounded below by the Euclidean "
-                               "distance of (p, v) that OMPL's PathLengthDirectInfSampler assumes (a state coasting "
-                               "at speed |v| covers |v| tau metres in tau seconds); use "
-                               "kinosteer::SteeringPathLengthObjective");
-        if (as<DubinsStateSpace>(space))
-            return std::nullopt;
+        if (const SteeringSpaceHooks *h = hooksOf(space))
+            return h->defaultObjectiveInformedRefusal();
         return omplDirectSamplerRefusal(space);
     }
 
@@ -316,12 +151,13 @@ namespace kinosteer
     {
         if (!space_)
             throw ompl::Exception("SteeringLowerBound: no state space");
-        if (isLqrSpace(*space_))
-            throw ompl::Exception("SteeringLowerBound: informed sampling is not supported on " + space_->getName() +
-                                  ": " + kLqrReason);
-        model_ = makeModel(*space_);
-        if (!model_)
+        const SteeringSpaceHooks *hooks = hooksOf(*space_);
+        if (!hooks)
             throw ompl::Exception("SteeringLowerBound: " + space_->getName() + " is not a Kinosteer steering space");
+        model_ = hooks->informedBound();
+        if (!model_)
+            throw ompl::Exception("SteeringLowerBound: informed sampling is not supported on " + space_->getName() +
+                                  ": " + hooks->informedUnsupportedReason().value_or("the space has no bound"));
     }
 
     SteeringLowerBound::~SteeringLowerBound() = default;
@@ -612,7 +448,7 @@ namespace kinosteer
       : ob::PathLengthOptimizationObjective(si)
     {
         const ob::StateSpacePtr &space = si->getStateSpace();
-        if (!isKinosteerSpace(*space))
+        if (!hooksOf(*space))
             return;  // OMPL's objective, heuristics and sampler
         unsupported_ = informedSamplingUnsupported(*space);
         if (unsupported_)

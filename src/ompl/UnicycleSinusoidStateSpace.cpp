@@ -2,7 +2,11 @@
 
 #include <ompl/util/Exception.h>
 
+#include <cmath>
 #include <string>
+
+#include "kinosteer/ompl/SteeringMotionValidator.h"
+#include "kinosteer/steering/Angle.h"
 
 namespace kinosteer
 {
@@ -57,5 +61,36 @@ namespace kinosteer
         freeState(s4);
         if (!failure.empty())
             throw ompl::Exception(getName() + " sanity check: " + failure);
+    }
+
+    std::shared_ptr<const InformedBoundModel> UnicycleSinusoidStateSpace::informedBound() const
+    {
+        const double v = steering_.vMax(), w = steering_.omegaMax();
+        auto m = std::make_shared<InformedBoundModel>();
+        m->scale = v;
+        m->headingRate = w;
+        m->absoluteSlack = kInformedAbsoluteSlack;
+        m->description = "max(|dp| / v_max, |dtheta| / omega_max) (input bounds)";
+        m->raw = [v, w](const ompl::base::State *a, const ompl::base::State *b) {
+            const Pose2 pa = poseOf(a), pb = poseOf(b);
+            return std::max(std::hypot(pb.x - pa.x, pb.y - pa.y) / v, std::fabs(angleDiff(pa.theta, pb.theta)) / w);
+        };
+        return m;
+    }
+
+    std::optional<std::string> UnicycleSinusoidStateSpace::defaultObjectiveInformedRefusal() const
+    {
+        const double v = steering_.vMax();
+        if (v <= 1.0)
+            return std::nullopt;
+        return "the unicycle's cost is a duration in seconds and v_max = " + std::to_string(v) +
+               " m/s > 1 m/s covers more metres than seconds, below the Euclidean distance that OMPL's "
+               "PathLengthDirectInfSampler assumes; use kinosteer::SteeringPathLengthObjective";
+    }
+
+    ompl::base::MotionValidatorPtr UnicycleSinusoidStateSpace::makeFootprintMotionValidator(
+        const ompl::base::SpaceInformationPtr &si, const FootprintResolution &res) const
+    {
+        return std::make_shared<SteeringMotionValidator<UnicycleSinusoidStateSpace>>(si, res);
     }
 }  // namespace kinosteer

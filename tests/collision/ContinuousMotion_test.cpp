@@ -13,6 +13,7 @@
 #include <cmath>
 #include <optional>
 #include <random>
+#include <string>
 #include <thread>
 
 #include "CarCases.h"
@@ -23,6 +24,7 @@
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/ompl/DubinsStateSpace.h"
 #include "kinosteer/ompl/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 using namespace kinosteer;
 using namespace kinosteer::collision;
@@ -498,4 +500,91 @@ TEST(ContinuousMotion, SweepQueriesPerPiece)
                                     kDefaultContactMargin, CheckOrder::Bisection);
     EXPECT_FALSE(hit.valid);  // 1.72 m > 1.5 m to the box's lower edge
     EXPECT_EQ(hit.queries, 1u);
+}
+
+TEST(CarConnector, SpacesListTheirCarPaths)
+{
+    // The collision layer asks the space (CarPathSpace) instead of naming Dubins or
+    // Reeds–Shepp: the space-level connector gives the steering-level answer on the forward
+    // Dubins and the Reeds–Shepp spaces, and the symmetric Dubins space lists the b→a words
+    // driven backwards too.
+    std::mt19937_64 rng(test::seed(5208));
+    const test::RefWorld w = test::randomWorld(rng, 25, 12, 12.0);
+    const Footprint f = Footprint::box(1.6, 0.8, 0.5);
+    const CollisionChecker checker(w.world, f);
+    const double rho = 1.5;
+    const DubinsStateSpace dub(rho), sym(rho, true);
+    const ReedsSheppStateSpace rs(rho);
+    const auto sameSegments = [](const CarPath &p, const CarPath &q) {
+        if (p.count != q.count || p.radius != q.radius)
+            return false;
+        for (std::size_t k = 0; k < p.count; ++k)
+            if (p.segments[k].type != q.segments[k].type || p.segments[k].length != q.segments[k].length)
+                return false;
+        return true;
+    };
+    std::size_t symmetricConnected = 0;
+    const std::size_t n = test::scaled(150);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Pose2 a = test::randomValidPose(rng, w, f, 11.0), b = test::randomValidPose(rng, w, f, 11.0);
+        ConnectStats s1, s2;
+        const auto bySteering = connectAvoiding(dub.steering().forward(), checker, a, b, ConnectOptions{}, &s1);
+        const auto bySpace = connectAvoiding(static_cast<const CarPathSpace &>(dub), checker, a, b, ConnectOptions{}, &s2);
+        ASSERT_EQ(bySteering.has_value(), bySpace.has_value());
+        EXPECT_EQ(s1.wordsTried, s2.wordsTried);
+        if (bySteering)
+            EXPECT_TRUE(sameSegments(bySteering->path, *bySpace));
+        const auto rsSteering = connectAvoiding(rs.steering(), checker, a, b, ConnectOptions{}, &s1);
+        const auto rsSpace = connectAvoiding(static_cast<const CarPathSpace &>(rs), checker, a, b, ConnectOptions{}, &s2);
+        ASSERT_EQ(rsSteering.has_value(), rsSpace.has_value());
+        EXPECT_EQ(s1.wordsTried, s2.wordsTried);
+        if (rsSteering)
+            EXPECT_TRUE(sameSegments(rsSteering->path, *rsSpace));
+
+        // symmetric Dubins: both directions' words, by length, each from a to b
+        CarPathAlternatives all;
+        const std::size_t count = sym.carPathAlternatives(a, b, all);
+        std::array<DubinsPath, DubinsSteering::kMaxCandidates> ab, ba;
+        EXPECT_EQ(count, dub.steering().forward().candidates(a, b, ab) + dub.steering().forward().candidates(b, a, ba));
+        for (std::size_t k = 0; k < count; ++k)
+        {
+            EXPECT_LT(test::poseError(endPose(a, all[k]), b, rho), 1e-8) << "alternative " << k;
+            if (k > 0)
+                EXPECT_LE(all[k - 1].length(), all[k].length());
+        }
+        EXPECT_NEAR(all[0].length(), sym.steering().distance(a, b), 1e-8 * rho);
+        const auto symSpace = connectAvoiding(static_cast<const CarPathSpace &>(sym), checker, a, b);
+        if (symSpace)
+        {
+            ++symmetricConnected;
+            EXPECT_LT(test::poseError(endPose(a, *symSpace), b, rho), 1e-8);
+            EXPECT_FALSE(test::denseTruth(w, f, CarPathTraversal(a, *symSpace), false).collides);
+        }
+    }
+    EXPECT_GT(symmetricConnected, 0u);
+}
+
+TEST(ContinuousMotionValidator, SpacesWithoutCarPathsNeedAFactory)
+{
+    // The default traversals come from CarPathSpace, which the car spaces implement: a
+    // Kinosteer space without car paths is refused with a message that names it (a
+    // TraversalFactory serves it instead), the car spaces are accepted.
+    World w;
+    w.addCircle(0, 0, 1);
+    auto checker = std::make_shared<CollisionChecker>(w, Footprint::box(1, 1));
+    auto uni = std::make_shared<UnicycleSinusoidStateSpace>(1.0, 1.0);
+    auto usi = std::make_shared<ob::SpaceInformation>(uni);
+    try
+    {
+        ContinuousMotionValidator mv(usi, checker);
+        ADD_FAILURE() << "a unicycle space has no car paths";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(uni->getName()), std::string::npos) << e.what();
+    }
+    for (const ob::StateSpacePtr &car : {ob::StateSpacePtr(std::make_shared<DubinsStateSpace>(1.0, true)),
+                                         ob::StateSpacePtr(std::make_shared<ReedsSheppStateSpace>(1.0))})
+        EXPECT_NO_THROW(ContinuousMotionValidator(std::make_shared<ob::SpaceInformation>(car), checker));
 }

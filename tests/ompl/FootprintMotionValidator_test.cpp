@@ -15,13 +15,21 @@
 
 #include <atomic>
 #include <cmath>
+#include <optional>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include "TestSeed.h"
 #include "kinosteer/collision/CollisionChecker.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
 #include "kinosteer/ompl/MakeSteeringMotionValidator.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/SteeringInformedSampler.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 namespace ob = ompl::base;
 using namespace kinosteer;
@@ -429,4 +437,77 @@ TEST(FootprintMotionValidator, FactoryPicksTheSpaceAndNamesWhatItRejects)
     SteeringMotionValidator<ReedsSheppStateSpace> wide(rsi, FootprintResolution{2.0, 0.01});
     EXPECT_EQ(point.checkCount(path), static_cast<unsigned int>(std::ceil(path.length() * (1 + 1e-9) / 0.01)));
     EXPECT_EQ(wide.checkCount(path), static_cast<unsigned int>(std::ceil(3.0 * path.length() * (1 + 1e-9) / 0.01)));
+}
+
+namespace
+{
+    /// A system the library does not know (here: Reeds–Shepp steering wrapped in a space of
+    /// the user's own), told to the generic code only through SteeringSpaceHooks.
+    class UserCarSpace : public SE2SteeringStateSpace<ReedsSheppSteering>, public SteeringSpaceHooks
+    {
+    public:
+        UserCarSpace() : SE2SteeringStateSpace<ReedsSheppSteering>(ReedsSheppSteering(1.0))
+        {
+            setName("UserCar" + getName());
+        }
+
+        std::shared_ptr<const InformedBoundModel> informedBound() const override
+        {
+            auto m = std::make_shared<InformedBoundModel>();
+            m->description = "the user's bound";
+            m->raw = [this](const ob::State *a, const ob::State *b) { return distance(a, b); };
+            return m;
+        }
+        std::optional<std::string> defaultObjectiveInformedRefusal() const override { return std::nullopt; }
+        ob::MotionValidatorPtr makeFootprintMotionValidator(const ob::SpaceInformationPtr &si,
+                                                            const FootprintResolution &res) const override
+        {
+            return std::make_shared<SteeringMotionValidator<UserCarSpace>>(si, res);
+        }
+    };
+}  // namespace
+
+TEST(FootprintMotionValidator, NewSystemsPlugInThroughTheHooks)
+{
+    // makeSteeringMotionValidator and the informed objective name no system: a space of the
+    // user's own that implements SteeringSpaceHooks gets its own validator and its own bound,
+    // without any change to the generic code.
+    auto space = std::make_shared<UserCarSpace>();
+    space->setBounds(square());
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker([](const ob::State *) { return true; });
+    si->setup();
+    auto mv = makeSteeringMotionValidator(si, 1.0, 0.1);
+    EXPECT_TRUE(std::dynamic_pointer_cast<SteeringMotionValidator<UserCarSpace>>(mv));
+    EXPECT_FALSE(informedSamplingUnsupported(*space).has_value());
+    EXPECT_FALSE(informedSamplingUnsupportedWithDefaultObjective(*space).has_value());
+    const SteeringLowerBound lb(space);
+    std::mt19937_64 rng(test::seed(216));
+    auto sampler = space->allocStateSampler();
+    ob::ScopedState<ob::SE2StateSpace> a(space), b(space);
+    for (int i = 0; i < 100; ++i)
+    {
+        sampler->sampleUniform(a.get());
+        sampler->sampleUniform(b.get());
+        const double d = space->distance(a.get(), b.get());
+        EXPECT_LE(lb(a.get(), b.get()), d);
+        EXPECT_GE(lb(a.get(), b.get()), d * (1.0 - 2.0 * SteeringLowerBound::kRelativeSlack));
+    }
+    SteeringPathLengthObjective objective(si);
+    EXPECT_LE(objective.motionCostHeuristic(a.get(), b.get()).value(), space->distance(a.get(), b.get()));
+    EXPECT_GT(objective.motionCostHeuristic(a.get(), b.get()).value(), 0.0);
+
+    // A Kinosteer space with no footprint mode (the LQR double integrator) is named in the error.
+    auto lqr = std::make_shared<LqrDoubleIntegratorStateSpace<2>>(
+        LqrSteering<2>::withWeights(DoubleIntegratorLimits<2>::box(0.0, 10.0, 2.0, 1.5)));
+    auto lsi = std::make_shared<ob::SpaceInformation>(lqr);
+    try
+    {
+        makeSteeringMotionValidator(lsi, 1.0);
+        FAIL() << "the LQR space has no footprint mode";
+    }
+    catch (const std::invalid_argument &e)
+    {
+        EXPECT_NE(std::string(e.what()).find(lqr->getName()), std::string::npos) << e.what();
+    }
 }

@@ -157,9 +157,10 @@ namespace kinosteer::collision
                                   std::shared_ptr<const CollisionChecker> checker, TraversalFactory factory,
                                   double margin = kDefaultContactMargin, PieceTest test = PieceTest::Sweep);
 
-        /// For kinosteer::DubinsStateSpace and kinosteer::ReedsSheppStateSpace (or any
-        /// SE2SteeringStateSpace over DubinsSteering / ReedsSheppSteering).
-        /// @throws std::invalid_argument if the state space is none of those.
+        /// For state spaces with car paths (kinosteer::CarPathSpace, which every car space
+        /// implements in its own file: kinosteer::DubinsStateSpace, kinosteer::ReedsSheppStateSpace):
+        /// the exact CarPathTraversal of CarPathSpace::carPath().
+        /// @throws std::invalid_argument naming the state space if it has no car paths.
         ContinuousMotionValidator(const ompl::base::SpaceInformationPtr &si,
                                   std::shared_ptr<const CollisionChecker> checker,
                                   double margin = kDefaultContactMargin, PieceTest test = PieceTest::Sweep);

@@ -7,6 +7,7 @@
 #include "kinosteer/ompl/FootprintDisplacement.h"
 #include "kinosteer/ompl/SE2SteeringStateSpace.h"
 #include "kinosteer/ompl/SteeringMotionValidator.h"
+#include "kinosteer/ompl/SteeringSpaceHooks.h"
 
 namespace kinosteer
 {
@@ -29,7 +30,13 @@ namespace kinosteer
     ///   reaches the goal) and interpolate(a, b, t) = interpolate(b, a, 1 − t).
     /// Either way every connection costs at least the Euclidean distance of its positions, so
     /// the type id is STATE_SPACE_SE2 (the type-id rule of SE2SteeringStateSpace.h).
-    class DubinsStateSpace : public SE2SteeringStateSpace<SymmetricDubinsSteering>
+    ///
+    /// The Dubins knowledge of the generic layers lives here (SteeringSpaceHooks.h): the
+    /// informed bound (the Dubins distance itself), the footprint-mode motion validator and
+    /// the car paths of the collision layer.
+    class DubinsStateSpace : public SE2SteeringStateSpace<SymmetricDubinsSteering>,
+                             public SteeringSpaceHooks,
+                             public CarPathSpace
     {
     public:
         /// @param turningRadius ρ > 0 in metres.
@@ -50,7 +57,32 @@ namespace kinosteer
         /// @throws ompl::Exception naming the check and the error when one fails.
         void sanityChecks() const override;
         using SE2SteeringStateSpace<SymmetricDubinsSteering>::sanityChecks;
+
+        // --- SteeringSpaceHooks
+        /// lb = the Dubins distance itself (optimal over all forward paths of curvature ≤ 1/ρ,
+        /// Dubins 1957; symmetric mode: min of the two directions, also a lower bound), σ = 1.
+        std::shared_ptr<const InformedBoundModel> informedBound() const override;
+        /// std::nullopt: every connection is a car path at least as long as its chord.
+        std::optional<std::string> defaultObjectiveInformedRefusal() const override;
+        /// SteeringMotionValidator<DubinsStateSpace> (footprint bound (1 + r/ρ)·L).
+        ompl::base::MotionValidatorPtr makeFootprintMotionValidator(const ompl::base::SpaceInformationPtr &si,
+                                                                    const FootprintResolution &res) const override;
+
+        // --- CarPathSpace
+        CarPath carPath(const ompl::base::State *a, const ompl::base::State *b) const override
+        {
+            return path(a, b).path;
+        }
+        /// The forward Dubins words a→b (DubinsSteering::candidates); in symmetric mode also
+        /// the words b→a driven backwards; by length.
+        std::size_t carPathAlternatives(const Pose2 &from, const Pose2 &to, CarPathAlternatives &out) const override;
     };
+
+    /// Footprint speed bound of a forward Dubins path, (1 + r/ρ)·L (FootprintDisplacement.h).
+    inline double footprintSpeedBound(const DubinsSteering &, const DubinsPath &p, double r)
+    {
+        return carFootprintSpeedBound(p.path, r);
+    }
 
     /// Footprint speed bound of a Dubins path in either gear, (1 + r/ρ)·L: reversing does not
     /// change speeds (FootprintDisplacement.h; SteeringMotionValidator's footprint mode).

@@ -11,15 +11,24 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <memory>
+#include <optional>
 #include <string>
 
 #include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/SteeringSpaceHooks.h"
 #include "kinosteer/steering/LqrSteering.h"
 
 namespace kinosteer
 {
+    /// Why no informed sampler is admissible on the LQR double integrator.
+    inline constexpr const char *kLqrInformedReason =
+        "the LQR double integrator's distance (x - y)^T P (x - y) is a squared norm: a chain of n equal steps "
+        "costs 1/n of the direct connection, so 0 is the only lower bound of a path's cost and every state may "
+        "lie on an improving path";
+
     template <int D>
-    class LqrDoubleIntegratorStateSpace : public ompl::base::RealVectorStateSpace
+    class LqrDoubleIntegratorStateSpace : public ompl::base::RealVectorStateSpace, public SteeringSpaceHooks
     {
     public:
         using Vector = DoubleIntegratorVector<D>;
@@ -64,6 +73,15 @@ namespace kinosteer
         using ompl::base::RealVectorStateSpace::sanityChecks;
 
         const Eigen::Matrix<double, 2 * D, 2 * D> &P() const { return P_; }
+
+        // --- SteeringSpaceHooks: no admissible informed bound (kLqrInformedReason), no
+        // footprint-mode validator.
+        std::shared_ptr<const InformedBoundModel> informedBound() const override { return nullptr; }
+        std::optional<std::string> informedUnsupportedReason() const override { return std::string(kLqrInformedReason); }
+        std::optional<std::string> defaultObjectiveInformedRefusal() const override
+        {
+            return std::string(kLqrInformedReason);
+        }
 
     private:
         Eigen::Matrix<double, 2 * D, 2 * D> P_;

@@ -17,11 +17,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
-#include "kinosteer/ompl/DubinsStateSpace.h"
 #include "kinosteer/ompl/SteeringMotionValidator.h"
-#include "kinosteer/ompl/ReedsSheppStateSpace.h"
-#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
+#include "kinosteer/ompl/SteeringSpaceHooks.h"
 
 namespace kinosteer
 {
@@ -34,10 +31,13 @@ namespace kinosteer
     /// - unicycle sinusoid (duration T, bounds v_max, ω_max): S = T·(v_max + r·ω̂), ω̂ ≤ ω_max
     ///   the maneuver's largest turn rate;
     /// - double integrator (duration τ, translation only): S = τ·max_t ‖v(t)‖ (bounded per axis).
+    /// Each space builds its own validator (SteeringSpaceHooks::makeFootprintMotionValidator,
+    /// in the space's file); this function names no system.
     /// If the checker rejects every state whose footprint comes closer than δ to an obstacle,
     /// every state of an accepted motion is collision-free.
-    /// @param si the space information (its state space picked by dynamic_cast: DubinsStateSpace,
-    ///        ReedsSheppStateSpace, UnicycleSinusoidStateSpace, DoubleIntegratorStateSpace<1…3>).
+    /// @param si the space information (its state space: a Kinosteer space with a footprint
+    ///        mode — DubinsStateSpace, ReedsSheppStateSpace, UnicycleSinusoidStateSpace,
+    ///        DoubleIntegratorStateSpace<1…3>).
     /// @param footprintRadius r, metres: the largest distance of a footprint point from the
     ///        state's reference point (collision::Footprint::radius()).
     /// @param maxDisplacement δ, metres; 0 (default) = the space's translation resolution (the
@@ -52,20 +52,12 @@ namespace kinosteer
             throw std::invalid_argument("makeSteeringMotionValidator: no space information");
         const FootprintResolution res{footprintRadius, maxDisplacement};
         const ompl::base::StateSpace *space = si->getStateSpace().get();
-        if (dynamic_cast<const DubinsStateSpace *>(space))
-            return std::make_shared<SteeringMotionValidator<DubinsStateSpace>>(si, res);
-        if (dynamic_cast<const ReedsSheppStateSpace *>(space))
-            return std::make_shared<SteeringMotionValidator<ReedsSheppStateSpace>>(si, res);
-        if (dynamic_cast<const UnicycleSinusoidStateSpace *>(space))
-            return std::make_shared<SteeringMotionValidator<UnicycleSinusoidStateSpace>>(si, res);
-        if (dynamic_cast<const DoubleIntegratorStateSpace<1> *>(space))
-            return std::make_shared<SteeringMotionValidator<DoubleIntegratorStateSpace<1>>>(si, res);
-        if (dynamic_cast<const DoubleIntegratorStateSpace<2> *>(space))
-            return std::make_shared<SteeringMotionValidator<DoubleIntegratorStateSpace<2>>>(si, res);
-        if (dynamic_cast<const DoubleIntegratorStateSpace<3> *>(space))
-            return std::make_shared<SteeringMotionValidator<DoubleIntegratorStateSpace<3>>>(si, res);
+        if (const auto *hooks = dynamic_cast<const SteeringSpaceHooks *>(space))
+            if (ompl::base::MotionValidatorPtr v = hooks->makeFootprintMotionValidator(si, res))
+                return v;
         throw std::invalid_argument("makeSteeringMotionValidator: the state space '" + space->getName() +
-                                    "' is not a Kinosteer steering space (DubinsStateSpace, ReedsSheppStateSpace, "
-                                    "UnicycleSinusoidStateSpace, DoubleIntegratorStateSpace<1..3>)");
+                                    "' is not a Kinosteer steering space with a footprint mode (DubinsStateSpace, "
+                                    "ReedsSheppStateSpace, UnicycleSinusoidStateSpace, "
+                                    "DoubleIntegratorStateSpace<1..3>)");
     }
 }  // namespace kinosteer

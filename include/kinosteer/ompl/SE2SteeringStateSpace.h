@@ -72,8 +72,9 @@ namespace kinosteer
     ///   positive lower bound of a chain's cost at all).
     /// kinosteer::informedSamplingUnsupportedWithDefaultObjective() states the reason per space,
     /// and kinosteer::SteeringPathLengthObjective (ompl/SteeringInformedSampler.h) gives informed
-    /// sampling with admissible bounds on all of them but the LQR space. Code that needs to know
-    /// which Kinosteer space it has should use dynamic_cast, not the type id.
+    /// sampling with admissible bounds on all of them but the LQR space. Generic code that needs
+    /// a space's knowledge asks its hooks (SteeringSpaceHooks.h: one dynamic_cast to the
+    /// interface), never the type id and never a concrete space's class.
     enum KinosteerStateSpaceType
     {
         STATE_SPACE_KINOSTEER_DUBINS = ompl::base::STATE_SPACE_TYPE_COUNT + 100,  ///< unused: Dubins is SE(2)

@@ -11,7 +11,8 @@
 /// @f[ X_c = \{x : h(x) < c\},\qquad h(x) = \min_i lb(s_i, x) + \max\bigl(0, \min_j lb(x, g_j) - \varepsilon_g\bigr) @f]
 /// (starts s_i, goal states g_j, goal threshold ε_g), and every state off X_c lies on no
 /// improving path. The bound per space (SteeringLowerBound, derivations in
-/// SteeringInformedSampler.cpp):
+/// SteeringInformedSampler.cpp); each space builds its own (SteeringSpaceHooks::informedBound(),
+/// in the space's own file), and a space without the hooks is not Kinosteer's:
 ///
 /// | space | lb(a, b) | why it bounds every chain |
 /// |---|---|---|
@@ -64,13 +65,10 @@
 #include <string>
 #include <vector>
 
+#include "kinosteer/ompl/SteeringSpaceHooks.h"
+
 namespace kinosteer
 {
-    namespace detail
-    {
-        struct SteeringBoundModel;  // defined in SteeringInformedSampler.cpp
-    }
-
     /// Whether informed sampling with SteeringPathLengthObjective is admissible on @p space.
     /// Returns std::nullopt on the Dubins, Reeds–Shepp (any weights), unicycle-sinusoid and
     /// fixed-final-state double-integrator spaces, and the reason on the LQR double integrator.
@@ -121,11 +119,11 @@ namespace kinosteer
         const ompl::base::StateSpacePtr &space() const { return space_; }
 
         /// The model (geometry of the direct sampler); internal.
-        const detail::SteeringBoundModel &model() const { return *model_; }
+        const InformedBoundModel &model() const { return *model_; }
 
     private:
         ompl::base::StateSpacePtr space_;
-        std::shared_ptr<const detail::SteeringBoundModel> model_;
+        std::shared_ptr<const InformedBoundModel> model_;
     };
 
     /// Informed sampler of Kinosteer's steering spaces (see the file comment): uniform on

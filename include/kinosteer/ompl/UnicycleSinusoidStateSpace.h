@@ -12,13 +12,20 @@
 /// interpolation end points and aliasing, the maximum extent) at 1e-9. Bidirectional planners
 /// (RRTConnect, PRM) assume symmetric connections and must not be used with this space.
 
+#include <algorithm>
+#include <cmath>
+
+#include "kinosteer/ompl/FootprintDisplacement.h"
 #include "kinosteer/ompl/SE2SteeringStateSpace.h"
+#include "kinosteer/ompl/SteeringSpaceHooks.h"
 #include "kinosteer/steering/UnicycleSinusoidSteering.h"
 
 namespace kinosteer
 {
     /// OMPL state space on SE(2) whose connections are unicycle sinusoid maneuvers.
-    class UnicycleSinusoidStateSpace : public SE2SteeringStateSpace<UnicycleSinusoidSteering>
+    /// The unicycle's knowledge of the generic layers lives here (SteeringSpaceHooks.h).
+    class UnicycleSinusoidStateSpace : public SE2SteeringStateSpace<UnicycleSinusoidSteering>,
+                                       public SteeringSpaceHooks
     {
     public:
         /// @param vMax     forward speed bound, m/s
@@ -42,5 +49,27 @@ namespace kinosteer
         {
             return path(from, to);
         }
+
+        // --- SteeringSpaceHooks
+        /// lb = max(‖Δp‖/v_max, |Δθ|/ω_max) (a chain of duration T moves ≤ v_max·T and turns
+        /// ≤ ω_max·T), σ = v_max, heading rate ω_max.
+        std::shared_ptr<const InformedBoundModel> informedBound() const override;
+        /// The reason when v_max > 1 m/s (the cost in seconds is then below the chord in metres).
+        std::optional<std::string> defaultObjectiveInformedRefusal() const override;
+        /// SteeringMotionValidator<UnicycleSinusoidStateSpace>.
+        ompl::base::MotionValidatorPtr makeFootprintMotionValidator(const ompl::base::SpaceInformationPtr &si,
+                                                                    const FootprintResolution &res) const override;
     };
+
+    /// Unicycle sinusoid maneuver, sampled uniformly in time (f = t/T): |v| ≤ v_max (solve()
+    /// keeps both inputs within their bounds) and |ω| ≤ ω̂ = max(|Δz1|/T1, 2π|α|/T2) (phase 1
+    /// turns at the constant rate Δz1/T1, phase 2 at (2π/T2)·α·sin φ):
+    /// @f[ S = T\,(v_{max} + r\,\hat\omega),\quad \hat\omega \le \omega_{max}. @f]
+    inline double footprintSpeedBound(const UnicycleSinusoidSteering &s, const SinusoidManeuver &p, double r)
+    {
+        const double w1 = p.t1 > 0.0 ? std::fabs(p.dz1) / p.t1 : 0.0;
+        const double w2 = p.t2 > 0.0 ? 2.0 * kPi * std::fabs(p.alpha) / p.t2 : 0.0;
+        const double omegaHat = std::min(std::max(w1, w2), s.omegaMax());
+        return p.duration() * (s.vMax() + r * omegaHat) * (1.0 + kFootprintSpeedSlack);
+    }
 }  // namespace kinosteer

@@ -69,9 +69,12 @@ namespace kinosteer
         /// @throws std::invalid_argument if a pose is not finite.
         double distance(const Pose2 &from, const Pose2 &to) const;
 
+        /// At most this many words connect two poses (candidates()).
+        static constexpr std::size_t kMaxCandidates = 6;
+
         /// All words that connect the poses, shortest first. Returns how many were written
-        /// into @p out (at most 6).
-        std::size_t candidates(const Pose2 &from, const Pose2 &to, std::array<DubinsPath, 6> &out) const;
+        /// into @p out (at most kMaxCandidates).
+        std::size_t candidates(const Pose2 &from, const Pose2 &to, std::array<DubinsPath, kMaxCandidates> &out) const;
 
         /// The pose at arc length @p s (metres, clamped to the path) along @p path from @p from.
         Pose2 poseAt(const Pose2 &from, const DubinsPath &path, double s) const

@@ -92,6 +92,9 @@ namespace kinosteer
         /// @throws std::invalid_argument if a pose is not finite.
         double distance(const Pose2 &from, const Pose2 &to) const;
 
+        /// At most this many candidates exist for one pair of poses (kReedsSheppMaxCandidates).
+        static constexpr std::size_t kMaxCandidates = kReedsSheppMaxCandidates;
+
         /// Every valid candidate, cheapest first. Returns the count written into @p out.
         std::size_t candidates(const Pose2 &from, const Pose2 &to,
                                std::array<ReedsSheppPath, kReedsSheppMaxCandidates> &out) const;
