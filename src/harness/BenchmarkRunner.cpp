@@ -82,28 +82,6 @@ namespace kinosteer::harness
             return serialize(failed);
         }
 
-        /// Why a child's outcome is no completed run ("" when it is one; then @p record holds it).
-        std::string failureOf(const ChildOutcome &o, RunRecord &record)
-        {
-            if (o.killed)
-                return " exceeded its time limit and was stopped";
-            if (o.bytes.empty())
-                return o.signal != 0 ? " " + o.describe() : " failed (memory limit?)";
-            try
-            {
-                record = deserialize(o.bytes);
-            }
-            catch (const RecordError &e)
-            {
-                // A truncated or corrupt message is a crashed run, never half-read.
-                record = RunRecord();
-                return " sent a corrupt result (" + std::string(e.what()) + "; the child " + o.describe() + ")";
-            }
-            if (record.ok)
-                return "";
-            return !record.error.empty() ? " failed: " + record.error : " failed (" + o.describe() + ")";
-        }
-
         void reportProgress(const BenchmarkOptions &opt, std::size_t finished, std::size_t total,
                             const std::string &label, unsigned int run)
         {
@@ -159,12 +137,7 @@ namespace kinosteer::harness
             [&](std::size_t i) { return runInChild(pb, variants[jobs[i].variant], seedOf(jobs[i])); },
             [&](ChildOutcome o) {
                 const Job &job = jobs[o.task];
-                RunRecord record;
-                const std::string failure = failureOf(o, record);
-                if (failure.empty())
-                    collector.addRun(job.variant, job.run, std::move(record), o.wallTime);
-                else
-                    collector.addCrash(job.variant, job.run, std::move(record), failure);
+                collector.addOutcome(job.variant, job.run, o);
                 reportProgress(opt, ++finished, jobs.size(), variants[job.variant].variant.label, job.run);
             });
         if (opt.progress)

@@ -76,6 +76,40 @@ namespace kinosteer::harness
         }
     }
 
+    namespace
+    {
+        /// Why a child's outcome is no completed run ("" when it is one; then @p record holds it).
+        std::string failureOf(const ChildOutcome &o, RunRecord &record)
+        {
+            if (o.killed)
+                return " exceeded its time limit and was stopped";
+            if (o.bytes.empty())
+                return o.signal != 0 ? " " + o.describe() : " failed (memory limit?)";
+            try
+            {
+                record = deserialize(o.bytes);
+            }
+            catch (const RecordError &e)
+            {
+                record = RunRecord();
+                return " sent a corrupt result (" + std::string(e.what()) + "; the child " + o.describe() + ")";
+            }
+            if (record.ok)
+                return "";
+            return !record.error.empty() ? " failed: " + record.error : " failed (" + o.describe() + ")";
+        }
+    }  // namespace
+
+    void ResultCollector::addOutcome(std::size_t variant, unsigned int run, const ChildOutcome &o)
+    {
+        RunRecord record;
+        const std::string failure = failureOf(o, record);
+        if (failure.empty())
+            addRun(variant, run, std::move(record), o.wallTime);
+        else
+            addCrash(variant, run, std::move(record), failure);
+    }
+
     void ResultCollector::addRun(std::size_t variant, unsigned int run, RunRecord r, double wallTime)
     {
         result_.runWallTime += wallTime;

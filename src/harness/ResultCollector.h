@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "harness/BenchmarkRunner.h"
+#include "harness/ProcessPool.h"
 #include "harness/RunRecord.h"
 #include "harness/Variants.h"
 
@@ -25,6 +26,12 @@ namespace kinosteer::harness
         /// The experiment's name, host, time, limits, properties and setup text; the
         /// planners' names and progress properties. @p shard reads "K/N".
         void describeExperiment(const std::string &shard);
+
+        /// The outcome of a child that ran @p run of @p variant: its record if the child sent
+        /// a complete, well-formed one of a completed run; else a crash with the reason (killed
+        /// past its time, a signal, the run's own error, or a truncated or corrupt message,
+        /// which is never half-read).
+        void addOutcome(std::size_t variant, unsigned int run, const ChildOutcome &outcome);
 
         /// A completed run (record.ok) of @p variant; @p wallTime: process start to result.
         void addRun(std::size_t variant, unsigned int run, RunRecord record, double wallTime);

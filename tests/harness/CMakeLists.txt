@@ -8,6 +8,8 @@ kinosteer_add_test(harness_RunRecord_test SOURCES RunRecord_test.cpp LABELS harn
 kinosteer_add_test(harness_ProcessPool_test SOURCES ProcessPool_test.cpp LABELS harness)
 kinosteer_add_test(harness_RunExecutor_test SOURCES RunExecutor_test.cpp LABELS harness)
 add_dependencies(harness_RunExecutor_test kinosteer_system_dubins)
+kinosteer_add_test(harness_ResultCollector_test SOURCES ResultCollector_test.cpp LABELS harness)
+add_dependencies(harness_ResultCollector_test kinosteer_system_dubins)
 
 # kinosteer_benchmark on bad input: a clear message naming file:line or key, exit 1, no output.
 set(_tiny "${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.cfg")
@@ -128,7 +130,8 @@ if(TARGET kinosteer_benchmark AND TARGET kinosteer_report)
     ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 endif()
 
-# Sanitizer builds cannot enforce an address-space limit (see BenchmarkRunner.cpp).
+# Sanitizer builds cannot enforce an address-space limit (see kEnforceMemoryLimit in
+# src/harness/ProblemBuilder.h).
 if(TARGET kinosteer_benchmark AND NOT KINOSTEER_SANITIZE)
   add_test(NAME harness_memory_limit_recorded
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DBASE=${_tiny}
