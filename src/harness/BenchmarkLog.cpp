@@ -28,9 +28,10 @@ namespace kinosteer::harness
 
     void writeLog(std::ostream &stream, const Experiment &e)
     {
-        // Counts through a "C"-locale stream and reals through formatDouble (the shortest text
-        // that reads back to the same double): the global locale never reaches the log
-        // (a German one would write "0,1 seconds per run" and "1.000 runs").
+        // Counts through a "C"-locale stream and reals through formatPrecision(v, 17) (printf's
+        // "%.17g" in the "C" locale: every double reads back exactly, and the logs written so
+        // far round-trip byte for byte): the global locale never reaches the log (a German one
+        // would write "0,1 seconds per run" and "1.000 runs").
         std::ostringstream out;
         out.imbue(std::locale::classic());
         out << "OMPL version " << (e.omplVersion.empty() ? "0.0.0" : e.omplVersion) << '\n';
@@ -43,10 +44,10 @@ namespace kinosteer::harness
         block(out, e.setup);
         block(out, e.cpuInfo);
         out << e.seed << " is the random seed\n";
-        out << formatDouble(e.timeLimit) << " seconds per run\n";
-        out << formatDouble(e.memoryLimit) << " MB per run\n";
+        out << formatPrecision(e.timeLimit, 17) << " seconds per run\n";
+        out << formatPrecision(e.memoryLimit, 17) << " MB per run\n";
         out << e.runCount << " runs per planner\n";
-        out << formatDouble(e.totalTime) << " seconds spent to collect the data\n";
+        out << formatPrecision(e.totalTime, 17) << " seconds spent to collect the data\n";
         out << "1 enum type\nstatus";
         for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
             out << '|' << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i)).asString();

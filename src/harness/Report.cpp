@@ -453,13 +453,13 @@ namespace kinosteer::harness
             return out;
         }
 
-        /// The sidecar's numbers: full precision, so a rebuilt report draws the same figures.
+        /// The sidecar's numbers: "%.17g" in the "C" locale, so a rebuilt report draws the same figures.
         void putNumbers(std::ostream &out, std::initializer_list<double> values)
         {
             bool first = true;
             for (double v : values)
             {
-                out << (first ? "" : " ") << formatDouble(v);
+                out << (first ? "" : " ") << formatPrecision(v, 17);
                 first = false;
             }
         }
@@ -603,7 +603,7 @@ namespace kinosteer::harness
         {
             out << poly.size();
             for (const auto &p : poly)
-                out << ' ' << formatDouble(p[0]) << ' ' << formatDouble(p[1]);
+                out << ' ' << formatPrecision(p[0], 17) << ' ' << formatPrecision(p[1], 17);
             out << '\n';
         }
         out << "circles " << d.circles.size() << '\n';
@@ -618,7 +618,7 @@ namespace kinosteer::harness
         out << "paths " << s.paths.size() << '\n';
         for (const auto &p : s.paths)
         {
-            out << "path " << p.run << ' ' << (p.solved ? 1 : 0) << ' ' << formatDouble(p.length) << ' ' << p.poses.size() << '\n'
+            out << "path " << p.run << ' ' << (p.solved ? 1 : 0) << ' ' << formatPrecision(p.length, 17) << ' ' << p.poses.size() << '\n'
                 << oneLine(p.planner) << '\n';
             for (const auto &q : p.poses)
             {

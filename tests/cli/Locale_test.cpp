@@ -117,7 +117,7 @@ TEST_F(GermanLocale, LogIsWrittenAndReadWithAPoint)
     const Experiment e = sampleExperiment();
     writeLogFile(path, e);
     const std::string text = read(path);
-    EXPECT_NE(text.find("\n0.1 seconds per run\n"), std::string::npos) << text;
+    EXPECT_NE(text.find("\n0.10000000000000001 seconds per run\n"), std::string::npos) << text;  // %.17g
     EXPECT_NE(text.find("\n4096.5 MB per run\n"), std::string::npos) << text;
     EXPECT_NE(text.find("\n1000 runs per planner\n"), std::string::npos) << text;
     EXPECT_NE(text.find("\n1234567 is the random seed\n"), std::string::npos) << text;
