@@ -43,6 +43,7 @@ namespace kinosteer::collision
 
     /// The problem of already parsed [problem] keys (a config reader that knows the lines of
     /// its keys checks their numbers first, so that its messages can name them).
+    /// @param keys every key of [problem] with its trimmed value (kept in the result's `keys`).
     /// @param configPath the config file (its folder resolves meshes), or "".
     /// @param source names the keys in messages.
     /// @throws std::invalid_argument naming @p source and the key for a missing start/goal key,
