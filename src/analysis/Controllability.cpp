@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <sstream>
 
 namespace kinosteer::analysis
@@ -62,6 +63,64 @@ namespace kinosteer::analysis
         return out.str();
     }
 
+    ControllabilityStaircase controllabilityStaircase(const Eigen::MatrixXd &A, const Eigen::MatrixXd &B)
+    {
+        requireSystem(A, B, "A", "B");
+        const Eigen::Index n = A.rows();
+        ControllabilityStaircase st;
+        st.tolerance = kRankTolerance * static_cast<double>(n);
+        st.margin = std::numeric_limits<double>::infinity();
+        // Unit scale: the decisions below compare singular values with a relative threshold.
+        // Controllability is invariant under A → cA, B → dB for c, d ≠ 0.
+        const double a = A.cwiseAbs().maxCoeff(), b = B.cwiseAbs().maxCoeff();  // no overflow
+        st.A = a > 0.0 ? Eigen::MatrixXd(A / a) : A;
+        st.B = b > 0.0 ? Eigen::MatrixXd(B / b) : B;
+        st.Q = Eigen::MatrixXd::Identity(n, n);
+        if (b == 0.0)
+            return st;  // no input moves anything
+
+        Eigen::Index k = 0;       // controllable dimension found so far
+        Eigen::Index last = 0;    // first column of the last block
+        Eigen::MatrixXd M = st.B; // the block that feeds the rows [k, n)
+        while (k < n)
+        {
+            Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU);
+            const Eigen::VectorXd &sv = svd.singularValues();
+            Eigen::Index r = 0;
+            while (r < sv.size() && sv(r) > st.tolerance)
+                ++r;
+            if (r < sv.size())
+                st.dropped = std::max(st.dropped, sv(r));
+            if (r == 0)
+                break;  // rows [k, n) are not reached: the uncontrollable part
+            st.margin = std::min(st.margin, sv(r - 1));
+            // Rotate the rows [k, n) so the reached directions come first (a similarity: the
+            // same rotation on the columns of A, and on Q).
+            const Eigen::MatrixXd U = svd.matrixU();
+            const Eigen::Index rest = n - k;
+            st.A.bottomRows(rest) = U.transpose() * st.A.bottomRows(rest);
+            st.A.rightCols(rest) = st.A.rightCols(rest) * U;
+            st.B.bottomRows(rest) = U.transpose() * st.B.bottomRows(rest);
+            st.Q.rightCols(rest) = st.Q.rightCols(rest) * U;
+            // Below the new block the feeding block is zero up to the threshold: make it so.
+            if (k == 0)
+                st.B.bottomRows(n - r).setZero();
+            else
+                st.A.block(k + r, last, n - k - r, k - last).setZero();
+            st.blocks.push_back(static_cast<int>(r));
+            last = k;
+            k += r;
+            if (k < n)
+                M = st.A.block(k, last, n - k, r);
+        }
+        if (k < n && k > 0)
+            st.A.block(k, last, n - k, k - last).setZero();
+        st.dimension = static_cast<int>(k);
+        st.controllable = k == n;
+        st.decisive = st.margin >= 100.0 * st.tolerance && st.dropped <= 0.01 * st.tolerance;
+        return st;
+    }
+
     KalmanRank kalmanRank(const Eigen::MatrixXd &A, const Eigen::MatrixXd &B)
     {
         requireSystem(A, B, "A", "B");
@@ -75,14 +134,24 @@ namespace kinosteer::analysis
             r.matrix.middleCols(k * m, m) = block;  // A^k B
             block = A * block;
         }
-        Eigen::JacobiSVD<Eigen::MatrixXd> svd(r.matrix);
-        r.singularValues = svd.singularValues();
+        // A^k B can overflow for large ‖A‖ and n: the matrix is then reported as is, and the
+        // rank still comes from the staircase (which never forms powers of A).
+        if (r.matrix.allFinite())
+        {
+            Eigen::JacobiSVD<Eigen::MatrixXd> svd(r.matrix);
+            r.singularValues = svd.singularValues();
+        }
+        else
+            r.singularValues = Eigen::VectorXd::Constant(std::min(n, n * m), std::numeric_limits<double>::quiet_NaN());
         const double smax = r.singularValues.size() > 0 ? r.singularValues(0) : 0.0;
         r.tolerance = kRankTolerance * static_cast<double>(std::max(n, n * m)) * smax;
-        r.rank = 0;
+        r.matrixRank = 0;
         for (Eigen::Index i = 0; i < r.singularValues.size(); ++i)
             if (r.singularValues(i) > r.tolerance)
-                ++r.rank;
+                ++r.matrixRank;
+        const double smin = r.singularValues.size() >= n ? r.singularValues(n - 1) : 0.0;
+        r.conditionNumber = smin > 0.0 ? smax / smin : std::numeric_limits<double>::infinity();
+        r.rank = controllabilityStaircase(A, B).dimension;
         r.controllable = r.rank == n;
         return r;
     }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "kinosteer/analysis/Controllability.h"
@@ -245,14 +246,19 @@ namespace kinosteer::analysis
         G = (0.5 * (G + G.transpose())).eval();
 
         CareSolution sol;
+        // Symplectic scaling P = ρP̂: AᵀP̂ + P̂A − P̂(ρG)P̂ + Q/ρ = 0. ρ = √(‖Q‖/‖G‖) gives the
+        // Hamiltonian's off-diagonal blocks equal norms, so a large Q/R ratio does not leave
+        // the sign iteration on a badly balanced matrix (it stalls above its tolerance there).
+        const double gn = G.norm(), qn = Qs.norm();
+        const double rho = gn > 0.0 && qn > 0.0 ? std::sqrt(qn / gn) : 1.0;
         Eigen::MatrixXd H(2 * n, 2 * n);
-        H << A, -G, -Qs, -A.transpose();
+        H << A, -(rho * G), -(Qs / rho), -A.transpose();
         const Eigen::MatrixXd W = matrixSign(H, options.maxSignIterations, sol.signIterations);
         // (W + I)[I; P] = 0  ⇒  [W₁₂; W₂₂ + I] P = −[W₁₁ + I; W₂₁].
         Eigen::MatrixXd M(2 * n, n), N(2 * n, n);
         M << W.topRightCorner(n, n), W.bottomRightCorner(n, n) + Eigen::MatrixXd::Identity(n, n);
         N << W.topLeftCorner(n, n) + Eigen::MatrixXd::Identity(n, n), W.bottomLeftCorner(n, n);
-        Eigen::MatrixXd P = M.colPivHouseholderQr().solve(-N);
+        Eigen::MatrixXd P = rho * M.colPivHouseholderQr().solve(-N);
         P = (0.5 * (P + P.transpose())).eval();
 
         const ExtendedResidual residualOf(A, B, Qs, Rs);
@@ -285,7 +291,9 @@ namespace kinosteer::analysis
         }
         P = (0.5 * (P + P.transpose())).eval();
 
-        const Eigen::VectorXcd closed = Eigen::EigenSolver<Eigen::MatrixXd>(A - G * P, false).eigenvalues();
+        // The closed loop as a user forms it, A − BK with the returned K = R⁻¹BᵀP.
+        const Eigen::MatrixXd K = rllt.solve(B.transpose() * P);
+        const Eigen::VectorXcd closed = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * K, false).eigenvalues();
         for (Eigen::Index i = 0; i < closed.size(); ++i)
             if (!(closed(i).real() < 0.0))
                 throw CareError(CareFailure::NoConvergence,
@@ -293,10 +301,22 @@ namespace kinosteer::analysis
                                     std::to_string(closed(i).real()) + (closed(i).imag() >= 0 ? "+" : "") +
                                     std::to_string(closed(i).imag()) + "i)");
         sol.P = P;
-        sol.K = rllt.solve(B.transpose() * P);
+        sol.K = K;
         residualOf(P, &sol.residual);
         const double pn = P.norm();
         sol.relativeResidual = pn > 0.0 ? sol.residual / pn : sol.residual;
+        const double terms = 2.0 * A.norm() * pn + G.norm() * pn * pn + Qs.norm();
+        sol.backwardResidual = terms > 0.0 ? sol.residual / terms : sol.residual;
+        if (!(sol.backwardResidual <= kCareBackwardTolerance))
+        {
+            char buf[320];
+            std::snprintf(buf, sizeof buf,
+                          "the Riccati solution is inaccurate: residual %.3g is %.3g of the equation's terms "
+                          "(allowed %.0e); the problem is scaled beyond double precision (‖BR⁻¹Bᵀ‖ = %.3g, "
+                          "‖Q‖ = %.3g, ‖A‖ = %.3g): rescale the states or inputs",
+                          sol.residual, sol.backwardResidual, kCareBackwardTolerance, G.norm(), Qs.norm(), A.norm());
+            throw CareError(CareFailure::Inaccurate, buf);
+        }
         return sol;
     }
 }  // namespace kinosteer::analysis

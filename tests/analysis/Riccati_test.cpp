@@ -335,3 +335,81 @@ TEST(Riccati, StableUndetectablePlantIsFine)
     EXPECT_NEAR(s.P(0, 0), 0.0, 1e-14);
     EXPECT_NEAR(s.K(0, 0), 0.0, 1e-14);
 }
+
+TEST(Riccati, BadlyScaledProblemIsRefusedNotAnsweredWrong)
+{
+    // Double integrator, Q = I, R = r: P11 = √(1 + 2√r) → 1, P12 = √r, P22 = √r·√(1 + 2√r).
+    // At r = 1e-100 the entries span 50 orders of magnitude; the solver's P has residual ~1.
+    Eigen::MatrixXd A(2, 2), B(2, 1);
+    A << 0, 1, 0, 0;
+    B << 0, 1;
+    const Eigen::MatrixXd I2 = Eigen::MatrixXd::Identity(2, 2);
+    std::string msg;
+    const CareFailure f = failureOf(A, B, I2, Eigen::MatrixXd::Constant(1, 1, 1e-100), &msg);
+    EXPECT_TRUE(f == CareFailure::Inaccurate || f == CareFailure::NoConvergence) << msg;
+    EXPECT_NE(msg.find("the computed Riccati solution"), std::string::npos) << msg;
+    // Within double precision's reach the closed form is met.
+    for (const double r : {1e-8, 1e-4, 1.0, 1e4, 1e8})
+    {
+        const CareSolution s = solveCare(A, B, I2, Eigen::MatrixXd::Constant(1, 1, r));
+        const double sr = std::sqrt(r), p11 = std::sqrt(1.0 + 2.0 * sr);
+        EXPECT_NEAR(s.P(0, 0), p11, 1e-9 * p11) << "r " << r;
+        EXPECT_NEAR(s.P(0, 1), sr, 1e-9 * sr) << "r " << r;
+        EXPECT_NEAR(s.P(1, 1), sr * p11, 1e-9 * sr * p11) << "r " << r;
+        EXPECT_LE(s.backwardResidual, kCareBackwardTolerance);
+    }
+}
+
+TEST(Riccati, EveryReturnedSolutionIsCheckedIndependently)
+{
+    // Random systems over many scales of Q and R (1e-12 … 1e12): solveCare either throws a
+    // CareError or returns a P whose residual (recomputed here), symmetry and closed-loop
+    // stability hold. It never returns a wrong answer.
+    std::mt19937_64 rng(kinosteer::test::seed(54));
+    std::normal_distribution<double> g(0.0, 1.0);
+    std::uniform_int_distribution<int> dimension(1, 6), exponent(-12, 12);
+    std::size_t moderate = 0;
+    std::size_t solved = 0, refused = 0;
+    for (std::size_t trial = 0; trial < kinosteer::test::scaled(600); ++trial)
+    {
+        const int n = dimension(rng), m = 1 + static_cast<int>(trial % 2);
+        Eigen::MatrixXd A(n, n), B(n, m), Lq(n, n);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+            {
+                A(i, j) = g(rng) / std::sqrt(static_cast<double>(n));
+                Lq(i, j) = g(rng);
+            }
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < m; ++j)
+                B(i, j) = g(rng);
+        const int qe = exponent(rng), re = exponent(rng);
+        const Eigen::MatrixXd Q = std::pow(10.0, qe) * (Lq * Lq.transpose());
+        const Eigen::MatrixXd R = std::pow(10.0, re) * Eigen::MatrixXd::Identity(m, m);
+        // Within Q/R ratios of 1e±6 every draw is solved; beyond, a refusal is allowed.
+        const bool mustSolve = std::abs(qe - re) <= 6;
+        moderate += mustSolve ? 1 : 0;
+        CareSolution s;
+        try
+        {
+            s = solveCare(A, B, Q, R);
+        }
+        catch (const CareError &e)
+        {
+            ++refused;
+            EXPECT_FALSE(mustSolve) << "trial " << trial << " Q 1e" << qe << " R 1e" << re << ": " << e.what();
+            continue;
+        }
+        ++solved;
+        const Eigen::MatrixXd G = B * R.llt().solve(B.transpose());
+        const double terms = 2.0 * A.norm() * s.P.norm() + G.norm() * s.P.squaredNorm() + Q.norm();
+        EXPECT_LE(careResidual(A, B, Q, R, s.P).norm(), kCareBackwardTolerance * terms * (1.0 + 1e-12))
+            << "trial " << trial;
+        EXPECT_TRUE(matricesNear(s.P, s.P.transpose(), 0.0));
+        const Eigen::VectorXcd cl = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * s.K).eigenvalues();
+        for (Eigen::Index i = 0; i < cl.size(); ++i)
+            EXPECT_LT(cl(i).real(), 0.0) << "trial " << trial;
+    }
+    EXPECT_GE(moderate * 3, kinosteer::test::scaled(600)) << "too few moderate draws to test anything";
+    std::cout << "[ info     ] " << solved << " solved, " << refused << " refused (all beyond Q/R = 1e±6)\n";
+}

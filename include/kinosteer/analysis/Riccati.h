@@ -31,7 +31,8 @@ namespace kinosteer::analysis
         RNotPositiveDefinite,      ///< R has an eigenvalue ≤ 0
         NotStabilizable,           ///< (A, B) has an uncontrollable mode with Re λ ≥ 0
         NotDetectable,             ///< (Q, A) has an unobservable mode with Re λ ≥ 0
-        NoConvergence              ///< the iterations did not reach a stabilizing solution
+        NoConvergence,             ///< the iterations did not reach a stabilizing solution
+        Inaccurate                 ///< a stabilizing P was found, but its residual fails kCareBackwardTolerance
     };
 
     /// The exception solveCare() throws: an std::invalid_argument whose what() names the
@@ -59,6 +60,12 @@ namespace kinosteer::analysis
     /// rounding distance of the imaginary axis and no stabilizing solution is computable.
     inline constexpr double kImaginaryAxisMargin = 1e-9;
 
+    /// solveCare() returns only solutions whose residual, relative to the size of the terms of
+    /// the equation, is at most this: ‖Res(P)‖_F ≤ 1e-8·(2‖A‖‖P‖ + ‖BR⁻¹Bᵀ‖‖P‖² + ‖Q‖). A
+    /// backward-stable solver lands near 1e-15; a problem scaled beyond double precision
+    /// (e.g. R = 1e-100 beside Q = I) lands near 1 and is refused with CareFailure::Inaccurate.
+    inline constexpr double kCareBackwardTolerance = 1e-8;
+
     /// Iteration limits of solveCare().
     struct CareOptions
     {
@@ -73,6 +80,8 @@ namespace kinosteer::analysis
         Eigen::MatrixXd K;          ///< R⁻¹BᵀP, m×n: the LQR gain, u = −Kx
         double residual{0.0};       ///< ‖AᵀP + PA − PBR⁻¹BᵀP + Q‖_F (extended precision)
         double relativeResidual{0.0};  ///< residual / ‖P‖_F (0 when P = 0)
+        /// residual / (2‖A‖‖P‖ + ‖BR⁻¹Bᵀ‖‖P‖² + ‖Q‖): at most kCareBackwardTolerance.
+        double backwardResidual{0.0};
         int signIterations{0};      ///< matrix-sign iterations taken
         int newtonIterations{0};    ///< Newton–Kleinman refinement steps taken
     };
@@ -85,7 +94,8 @@ namespace kinosteer::analysis
     /// @throws CareError (an std::invalid_argument) naming the failed check: sizes
     ///         ("B must have n rows …"), non-finite input, Q not symmetric/PSD, R not
     ///         symmetric/positive definite ("R must be positive definite …"), (A, B) not
-    ///         stabilizable or (Q, A) not detectable (naming the mode), or no convergence.
+    ///         stabilizable or (Q, A) not detectable (naming the mode), no convergence, or a
+    ///         residual above kCareBackwardTolerance (CareFailure::Inaccurate, with the figures).
     CareSolution solveCare(const Eigen::MatrixXd &A, const Eigen::MatrixXd &B, const Eigen::MatrixXd &Q,
                            const Eigen::MatrixXd &R, const CareOptions &options = {});
 
