@@ -1,7 +1,9 @@
 // kinosteer_analyze controllability --A '0 1; 0 0' --B '0; 1' [--json]
 // Kalman rank test and PBH test of ẋ = Ax + Bu.
 
+#include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "Command.h"
 #include "detail/Json.h"
@@ -34,7 +36,16 @@ namespace kinosteer::cli
                 throw UsageError("--B must have " + std::to_string(A.rows()) + " rows like --A (got " +
                                  std::to_string(B.rows()) + ")");
             const analysis::KalmanRank k = analysis::kalmanRank(A, B);
+            const analysis::ControllabilityStaircase st = analysis::controllabilityStaircase(A, B);
             const analysis::PbhResult pbh = analysis::pbhTest(A, B);
+            // The staircase decides the rank; PBH must agree with it. If they do not, the system
+            // sits on the numerical boundary of controllability and no verdict is printed as fact.
+            if (st.controllable != pbh.controllable)
+                throw std::runtime_error(
+                    std::string("the staircase form (controllable dimension ") + std::to_string(st.dimension) + " of " +
+                    std::to_string(A.rows()) + ") and the PBH test (" +
+                    (pbh.controllable ? "every mode controllable" : "uncontrollable " + pbh.describeUncontrollable()) +
+                    ") disagree: (A, B) is within rounding of an uncontrollable system; rescale or perturb it");
             if (args.has("json"))
             {
                 kinosteer::detail::JsonWriter json(out);
@@ -45,6 +56,13 @@ namespace kinosteer::cli
                 json.member("singular_values", std::vector<double>(k.singularValues.data(),
                                                                     k.singularValues.data() + k.singularValues.size()));
                 json.member("tolerance", k.tolerance).member("rank", k.rank).member("controllable", k.controllable);
+                json.member("kalman_matrix_rank", k.matrixRank);
+                if (std::isfinite(k.conditionNumber))
+                    json.member("kalman_condition_number", k.conditionNumber);
+                json.member("staircase_blocks", std::vector<double>(st.blocks.begin(), st.blocks.end()));
+                if (std::isfinite(st.margin))
+                    json.member("staircase_margin", st.margin);
+                json.member("verdict_certain", st.decisive);
                 json.member("stabilizable", pbh.stabilizable);
                 json.key("modes").beginArray();
                 for (const auto &mode : pbh.modes)
@@ -75,8 +93,16 @@ namespace kinosteer::cli
             out << "singular values:";
             for (Eigen::Index i = 0; i < k.singularValues.size(); ++i)
                 out << ' ' << k.singularValues(i);
-            out << "\nrank " << k.rank << " of " << A.rows() << " (tolerance " << k.tolerance << "): "
+            out << "\nrank " << k.rank << " of " << A.rows() << " (from the orthogonal staircase form): "
                 << (k.controllable ? "controllable" : "NOT controllable") << "\n";
+            if (k.matrixRank != k.rank)
+                out << "note: the Kalman matrix itself is too ill-conditioned to show this (condition number "
+                    << k.conditionNumber << ", numeric rank " << k.matrixRank << " at tolerance " << k.tolerance
+                    << ")\n";
+            if (!st.decisive)
+                out << "warning: the verdict is numerically uncertain: (A, B) is within a relative distance of about "
+                    << std::min(st.margin, std::max(st.dropped, st.tolerance))
+                    << " of a system with another controllable dimension\n";
             out << "PBH test, rank [λI − A, B] per eigenvalue:\n";
             for (const auto &mode : pbh.modes)
                 out << "  λ = " << complexText(mode.eigenvalue) << " (multiplicity " << mode.multiplicity

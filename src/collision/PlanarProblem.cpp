@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "detail/Parse.h"
+
 namespace kinosteer::collision
 {
     namespace
@@ -14,19 +16,11 @@ namespace kinosteer::collision
             const auto it = keys.find(key);
             if (it == keys.end())
                 throw std::invalid_argument(source + ": [problem] has no '" + key + "'");
-            std::size_t used = 0;
             double v = 0.0;
-            try
-            {
-                v = std::stod(it->second, &used);
-            }
-            catch (const std::exception &)
-            {
-                used = 0;
-            }
-            if (used != it->second.size() || it->second.empty())
+            const ParsedNumber parsed = parseDouble(it->second, v);  // locale-independent
+            if (parsed == ParsedNumber::NotANumber)
                 throw std::invalid_argument(source + ": '" + key + " = " + it->second + "' is not a number");
-            if (!std::isfinite(v))
+            if (parsed == ParsedNumber::NotFinite)
                 throw std::invalid_argument(source + ": '" + key + " = " + it->second + "' is not finite");
             return v;
         }

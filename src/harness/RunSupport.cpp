@@ -14,6 +14,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "detail/Parse.h"
+
 #include "kinosteer/ompl/SteeringInformedSampler.h"
 
 namespace kinosteer::harness
@@ -28,9 +30,7 @@ namespace kinosteer::harness
             return "nan";
         if (std::isinf(v))
             return "inf";
-        std::ostringstream o;
-        o << std::setprecision(12) << v;
-        return o.str();
+        return formatPrecision(v, 12);  // locale-independent
     }
 
     /// The OMPL log holds one property per line: tabs and newlines become spaces.

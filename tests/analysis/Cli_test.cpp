@@ -169,3 +169,41 @@ TEST(AnalyzeCli, SteerLqrDoubleIntegrator)
     EXPECT_EQ(r.code, 2);
     EXPECT_TRUE(contains(r.out, "2d numbers")) << r.out;
 }
+
+TEST(AnalyzeCli, IllConditionedKalmanMatrixDoesNotDecideTheVerdict)
+{
+    // ẋ = diag(1..10)x + 1u is controllable (distinct eigenvalues, every mode driven); its
+    // Kalman matrix is Vandermonde with condition number ~1e13, whose SVD loses a rank.
+    std::string A, B;
+    for (int i = 1; i <= 10; ++i)
+    {
+        for (int j = 1; j <= 10; ++j)
+            A += (j > 1 ? " " : "") + std::to_string(i == j ? i : 0);
+        A += i < 10 ? "; " : "";
+        B += std::string("1") + (i < 10 ? "; " : "");
+    }
+    const Result j = run("controllability --A '" + A + "' --B '" + B + "' --json");
+    ASSERT_EQ(j.code, 0) << j.out;
+    EXPECT_EQ(jsonNumber(j.out, "rank"), 10.0) << j.out;
+    EXPECT_TRUE(contains(j.out, "\"controllable\":true")) << j.out;
+    EXPECT_LT(jsonNumber(j.out, "kalman_matrix_rank"), 10.0) << j.out;
+    EXPECT_TRUE(contains(j.out, "\"verdict_certain\":true")) << j.out;
+    const Result t = run("controllability --A '" + A + "' --B '" + B + "'");
+    ASSERT_EQ(t.code, 0) << t.out;
+    EXPECT_TRUE(contains(t.out, "rank 10 of 10 (from the orthogonal staircase form): controllable")) << t.out;
+    EXPECT_TRUE(contains(t.out, "note: the Kalman matrix itself is too ill-conditioned")) << t.out;
+    EXPECT_FALSE(contains(t.out, "UNCONTROLLABLE")) << t.out;
+}
+
+TEST(AnalyzeCli, LqrBeyondDoublePrecisionIsAnErrorNotAnAnswer)
+{
+    // R = 1e-100 beside Q = I: the true P11 is ≈ 1; an unscaled solver returns P ≈ 1e-50 with
+    // residual ≈ 1. The command must fail and say why, never print such a P.
+    const Result r = run("lqr --A '0 1; 0 0' --B '0; 1' --Q '1 0; 0 1' --R '1e-100'");
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_TRUE(contains(r.out, "the computed Riccati solution")) << r.out;
+    EXPECT_FALSE(contains(r.out, "P =")) << r.out;
+    // Within reach: r = 1e-8 gives P11 = √(1 + 2e-4).
+    const Result ok = run("lqr --A '0 1; 0 0' --B '0; 1' --Q '1 0; 0 1' --R '1e-8' --json");
+    ASSERT_EQ(ok.code, 0) << ok.out;
+}

@@ -25,6 +25,7 @@ foreach(exe consumer_steering consumer_analysis kinosteer_consumer kinosteer_dro
 endforeach()
 
 # What each component's program loads (ldd: the whole closure of shared libraries).
+# (libccd may appear through OMPL itself: libompl needs libode, which needs libccd.)
 # check_libs(EXE FORBIDDEN_REGEX REQUIRED_REGEX)
 function(check_libs exe forbidden required)
   execute_process(COMMAND ldd "${b}/${exe}" OUTPUT_VARIABLE libs RESULT_VARIABLE rc)
@@ -45,7 +46,7 @@ endfunction()
 set(heavy "libompl|libfcl|libccd|libassimp|libboost|libode|liboctomap|libkinosteer_harness")
 check_libs(consumer_steering "${heavy}|libkinosteer_(ompl|collision)" "libkinosteer_steering")
 check_libs(consumer_analysis "${heavy}|libkinosteer_(steering|ompl|collision)" "libkinosteer_analysis")
-check_libs(examples/dubins_rrtstar "libfcl|libccd|libassimp|libkinosteer_(collision|harness)" "libkinosteer_ompl.*libompl|libompl.*libkinosteer_ompl")
+check_libs(examples/dubins_rrtstar "libfcl|libassimp|libkinosteer_(collision|harness)" "libkinosteer_ompl.*libompl|libompl.*libkinosteer_ompl")
 check_libs(examples/lqr_double_integrator_control "libfcl|libassimp|libkinosteer_(collision|harness)" "libkinosteer_ompl")
 check_libs(examples/reeds_shepp_world "libkinosteer_harness" "libkinosteer_collision")
 # Only public headers are installed: no detail/ or harness/ headers, no FastMath.
