@@ -22,6 +22,8 @@ namespace kinosteer::collision
     class CollisionStateValidityChecker : public ompl::base::StateValidityChecker
     {
     public:
+        /// @param si the space information whose states are checked.
+        /// @param checker the FCL checker of the world and footprint (shared, not copied).
         /// @param pose extracts the pose (default: poseOf for SE(2) states; a double
         ///        integrator passes (x, y, 0)).
         /// @throws std::invalid_argument if @p checker is empty.

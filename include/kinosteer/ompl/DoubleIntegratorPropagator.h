@@ -38,6 +38,8 @@ namespace kinosteer
         using Vector = DoubleIntegratorVector<D>;
         using Control = AxisVector<D>;
 
+        /// @param si control space information over this system's state space.
+        /// @param steering the LQR steering whose trajectories steer() follows.
         /// @param maxPieceSteps longest steering piece, in propagation steps (≥ 1)
         /// @throws std::invalid_argument when maxPieceSteps < 1.
         DoubleIntegratorPropagator(const ompl::control::SpaceInformationPtr &si, LqrSteering<D> steering,

@@ -15,6 +15,7 @@ namespace kinosteer
     {
     public:
         /// @param si needs an SE(2) state space and a CarControlSpace without reverse.
+        /// @param turningRadius the car's minimum turning radius ρ (m).
         DubinsPropagator(const ompl::control::SpaceInformationPtr &si, double turningRadius)
           : CarPropagator<DubinsSteering>(si, DubinsSteering(turningRadius))
         {
