@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(benchmark REQUIRED)
 file(GLOB _kinosteer_bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_benchmark.cpp")
 foreach(_src IN LISTS _kinosteer_bench_sources)

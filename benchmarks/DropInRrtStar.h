@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file DropInRrtStar.h
 /// The RRT* swap of issue 11, shared by drop_in_benchmark and tests/ompl/DropInRrtStar_test:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Collision checking side by side: nanoseconds per state check (exact and FCL-GJK narrow
 // phases) and per swept-region query, and per motion the continuous validator (exact sweeps
 // by default; the hull-only variants and the previous advancement-only algorithm for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Double integrator: fixed-final-state connection (the quartic solve), the OMPL distance and
 // interpolate built on it, and the LQR-steered extension of control planners.
 //   build-*/benchmarks/double_integrator_benchmark --benchmark_format=json

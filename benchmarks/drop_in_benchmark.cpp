@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The RRT* swap of issue 11, side by side: an RRT* program with its own validity checker on
 // the parking lot of configs/default.cfg, with OMPL's Dubins / Reeds–Shepp space and with
 // Kinosteer's in its place under three motion validators. Every exact solution is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Continuous algebraic Riccati equation: the full solveCare() (checks, sign function,
 // Newton–Kleinman refinement, extended-precision residual) for n = 2, 4 and 10.
 //   build-*/benchmarks/riccati_benchmark --benchmark_format=json

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Dubins and Reeds–Shepp distance and interpolate, Kinosteer beside OMPL 1.5.2's own
 // state spaces, on the same random pairs, in one binary. Prints the speed-up ratios after
 // the Google Benchmark table.

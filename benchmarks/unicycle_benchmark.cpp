@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sinusoidal unicycle steering: solve, closed-form trajectory sampling, arc length, phase
 // recovery, OMPL adapter calls, and the LARC of the unicycle. OMPL's Dubins distance runs in
 // the same binary as a yardstick for "one steering call".

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Finds Kinosteer's dependencies. Used by the build and installed with the package, so a
 # consumer's find_package(kinosteer) finds the same ones through find_dependency.
 # KINOSTEER_NEED_OMPL (default ON) is turned off by the package config when only the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # pkg-config files, one a component (kinosteer-<component>.pc) and kinosteer.pc for all:
 #   pkg-config --cflags --libs kinosteer-ompl
 set(_kinosteer_pc_dir "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

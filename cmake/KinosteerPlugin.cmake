@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # kinosteer_add_plugin(NAME SOURCES src... [OUTPUT_DIRECTORY dir])
 # Builds a system plugin module `kinosteer_system_<NAME>.so` against kinosteer::kinosteer.
 # Installed with the package, so plugins written outside the project use it too.

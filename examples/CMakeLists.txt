@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Three small programs against the installed package (README "Examples"):
 #   dubins_rrtstar                 Dubins in geometric RRT*          kinosteer::ompl
 #   reeds_shepp_world              Reeds–Shepp + continuous checks   kinosteer::collision

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Dubins car in OMPL's geometric RRT*: Kinosteer's DubinsStateSpace replaces OMPL's, so every
 // connection the planner makes is the exact shortest forward path (radius 1 m), and OMPL's own
 // DiscreteMotionValidator checks it along its length and turning.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A planar double integrator (position, velocity; bounded acceleration) in OMPL's control
 // RRT, steered by LQR: each extension drives toward the sampled state along the closed-loop
 // LQR trajectory (continuous Riccati equation), re-timed to whole propagation steps, and

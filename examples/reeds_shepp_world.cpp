@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reeds–Shepp car in a world: obstacles and the car's box footprint go to Kinosteer's FCL
 // checker, and the continuous motion validator proves every exact Reeds–Shepp connection free
 // (not only sampled states along it). The car parks between two others.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # One folder a system; each builds a kinosteer_system_<name> module into ${KINOSTEER_BUILD_PLUGIN_DIR}.
 # kinosteer_plugins depends on all of them (the harness and its tests need them built).
 add_custom_target(kinosteer_plugins)

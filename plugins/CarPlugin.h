@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Shared by the Dubins and Reeds–Shepp plugins: the car keys and the OMPL objects built from them.
 

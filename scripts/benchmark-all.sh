@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs every shipped config and OMPL.app's 2-D configs (unchanged, shortened with
 # --run-count / --time-limit) and prints the sampled-vs-analytical table of
 # benchmarks/README.md. Usage: scripts/benchmark-all.sh [BUILD_DIR] [OUT_DIR]

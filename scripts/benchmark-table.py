@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """Prints the sampled-vs-analytical table of benchmarks/README.md from summary.json files.
 
 usage: scripts/benchmark-table.py out/*/summary.json

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the Debian packages listed in scripts/debian-packages.txt that are missing.
 # The list is the single source of truth for the quick start and for CI.
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs what is missing, builds Kinosteer, and runs the main job: the default benchmark
 # config (configs/default.cfg) in both connection modes, writing an OMPL benchmark log,
 # report.html and summary.json. Extra arguments go to kinosteer_benchmark.

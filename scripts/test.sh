@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs what is missing, builds Kinosteer, and runs the whole test suite (ctest),
 # then the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer.
 #   bash scripts/test.sh            # both builds

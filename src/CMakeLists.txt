@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The library in components, bottom to top. Each folder is one component and one target:
 #
 #   analysis   controllability (Kalman, Lie brackets), CARE, HJB           Eigen

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(GTest REQUIRED)
 
 # Root of the shared data (OMPL.app configs and meshes) that the tests read in place.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The `dubins` system: the Dubins car (forward only), analytical connections along
 // Dubins paths (or, with symmetric = 1, OMPL's symmetric Dubins space) and sampled
 // (speed, curvature) controls.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The `lqr_double_integrator` system: the planar (d = 2) double integrator p̈ = a,
 // |aᵢ| ≤ a_max, |vᵢ| ≤ v_max, positions inside the workspace volume.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The `reeds_shepp` system: the Reeds–Shepp car (forward and reverse), analytical
 // connections along (optionally reverse- and cusp-weighted) Reeds–Shepp paths.
 

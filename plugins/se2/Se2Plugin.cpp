@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The `se2` system: a planar rigid body with no dynamics, what OMPL.app plans for a 2-D
 // config without `control` (SE2RigidBodyPlanning). Connections are OMPL's SE(2)
 // interpolation: x, y linear and the heading along the shorter arc. There are no controls,

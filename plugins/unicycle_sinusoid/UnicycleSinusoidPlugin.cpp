@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The `unicycle_sinusoid` system: a unicycle with bounded (v, ω), connected analytically
 // by Murray–Sastry sinusoidal steering in chained form.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze controllability --A '0 1; 0 0' --B '0; 1' [--json]
 // Kalman rank test and PBH test of ẋ = Ax + Bu.
 

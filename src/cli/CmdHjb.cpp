@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze hjb --system double_integrator [--cost min_time|lqr] [--resolution H]
 //                       [--start X,V] [--svg FILE] [--json]
 // Grid HJB value function of the one-axis double integrator, compared with its closed form

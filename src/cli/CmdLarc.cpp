@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze larc --system NAME [--state X,Y,...] [--depth K] [--samples N] [--seed S]
 //     [--tolerance T] [--json]
 // The Lie algebra rank condition of a built-in driftless system: its Lyndon bracket basis,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze lqr --A … --B … --Q … --R … [--json]
 // The stabilizing solution of AᵀP + PA − PBR⁻¹BᵀP + Q = 0 and the gain K = R⁻¹BᵀP.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze steer --system NAME --from X,Y,THETA --to X,Y,THETA [options] [--json]
 // Dispatches to the systems registered with RegisterSteerSystem.
 

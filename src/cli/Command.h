@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The subcommand registry of kinosteer_analyze. Each subcommand lives in its own
 // src/cli/Cmd*.cpp and registers itself with a static RegisterCommand; each system that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Matrices on the command line: rows separated by ';', entries by spaces or commas,
 // e.g. --A '0 1; 0 0'. Errors quote the offending text.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `kinosteer_analyze steer` for the car systems: dubins and reeds_shepp.
 
 #include <cmath>

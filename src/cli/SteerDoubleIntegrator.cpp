@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze steer --system lqr_double_integrator --from P…,V… --to P…,V… [options] [--json]
 // LQR closed-loop steering (default) or the exact fixed-final-state connection of the
 // d-axis double integrator, d = 1, 2, 3 (from the length of --from: 2d numbers).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze steer --system unicycle_sinusoid --from X,Y,THETA --to X,Y,THETA
 //     [--v-max V] [--omega-max W] [--samples N] [--json]
 // Murray–Sastry sinusoidal steering of the bounded unicycle: the maneuver's two phases,

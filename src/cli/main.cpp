@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze: steering solutions and system analysis from the command line.
 //   kinosteer_analyze <command> [options]      (kinosteer_analyze help lists the commands)
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Worlds, footprints, FCL state checks, continuous motion validation. Only
 # CollisionChecker.cpp includes FCL and only MeshImport.cpp includes assimp: both private.
 find_package(fcl CONFIG REQUIRED)

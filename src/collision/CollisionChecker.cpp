@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The FCL adapter: the one file of Kinosteer that includes FCL headers.
 #include "kinosteer/collision/CollisionChecker.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The one file of Kinosteer that includes assimp.
 #include "kinosteer/collision/MeshImport.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The geometry of a planar problem from its already parsed [problem] keys; its world and robot.
 
 #include "kinosteer/collision/PlanarProblem.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_demo: plans a car path with Kinosteer's Dubins and Reeds–Shepp spaces and
 // prints what it found — the main job until the benchmark harness lands.
 //   kinosteer_demo [--time SECONDS] [--seed N] [--help] [--version]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file FastMath.h
 /// Double-precision arctangent, arcsine, arccosine, sine and cosine for the steering hot paths.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Json.h
 /// The one JSON writer of Kinosteer's tools (kinosteer_analyze's --json output, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Parse.h
 /// The one number parser and formatter behind every text input and output (configs, world

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Pose2Fast.h
 /// The arc closed form and the local-frame transforms of steering/Pose2.h, inline and on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "harness/BenchmarkLog.h"
 
 #include <ompl/base/PlannerStatus.h>

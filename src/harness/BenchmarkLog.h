@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file BenchmarkLog.h
 /// The text log format of OMPL's `ompl::tools::Benchmark::saveResultsToStream` (OMPL 1.5.2),

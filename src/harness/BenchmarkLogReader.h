@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file BenchmarkLogReader.h
 /// Reads the OMPL benchmark log format (OMPL 1.5.2 `Benchmark::saveResultsToStream`, as

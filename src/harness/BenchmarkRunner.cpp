@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_benchmark's engine: config → problem → planner variants × runs, each run in its
 // own child process → records → OMPL log.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file BenchmarkRunner.h
 /// Runs an OMPL.app-style benchmark config: every [planner] in every connection mode, each

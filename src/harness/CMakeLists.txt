@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The benchmark harness behind kinosteer_benchmark and kinosteer_report: private (static,
 # not installed, headers not installed). Tools, tests and benchmarks link it.
 add_library(kinosteer_harness STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file IniConfig.h
 /// The ini format of OMPL.app's `ompl_benchmark` configs, with Boost.Program_options'

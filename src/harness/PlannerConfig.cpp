@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "harness/PlannerConfig.h"
 
 #include "harness/Planners.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file PlannerConfig.h
 /// The [planner] section of an OMPL.app `ompl_benchmark` config, read by OMPL.app's rules

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Planners.h
 /// The planners the harness knows, by the names OMPL.app configs use ([planner] keys such

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #define BOOST_DLL_USE_STD_FS 1
 #include "harness/PluginLoader.h"
 

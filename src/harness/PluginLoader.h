@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file PluginLoader.h
 /// Finds and loads system plugins by name. Search order: the directories given explicitly

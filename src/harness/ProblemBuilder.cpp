@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A benchmark config → its Problem: OMPL.app's keys mapped onto Kinosteer's systems, the
 // plugin, the world and footprint, every key checked with FILE:LINE in its error.
 

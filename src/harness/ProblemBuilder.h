@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ProblemBuilder.h
 /// A benchmark config → the problem it states: OMPL.app's key mapping (control,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Child processes: fork, limits, a pipe back, poll over all of them, reap.
 
 #include "harness/ProcessPool.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ProcessPool.h
 /// Runs tasks each in its own forked child process, a few at once: the child's address

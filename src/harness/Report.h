@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Report.h
 /// The planner quality report of a benchmark: `report.html` (self-contained: inline SVG and

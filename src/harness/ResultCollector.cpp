@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Run records → the OMPL log experiment, the report's paths, the saved paths.
 
 #include "harness/ResultCollector.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ResultCollector.h
 /// Run records → the OMPL benchmark log: the experiment's description and properties, each

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One benchmark run in the calling process: space, planner, solve(), the solution measured.
 
 #include "harness/RunExecutor.h"

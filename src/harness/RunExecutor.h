@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file RunExecutor.h
 /// One benchmark run, in the calling process: the space information (continuous or

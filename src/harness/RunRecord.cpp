@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The binary wire form of a RunRecord: length-prefixed strings and lists, doubles as bytes.
 
 #include "harness/RunRecord.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file RunRecord.h
 /// What one benchmark run reports: the typed record a run produces (in process or in a child

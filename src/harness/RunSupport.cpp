@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Small pieces of a benchmark run: log text, objective, control path cost, measures, memory.
 
 #include "harness/RunSupport.h"

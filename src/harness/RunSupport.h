@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file RunSupport.h
 /// Small pieces of a benchmark run shared by the run executor and the result collector:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The planner variants of a problem, each checked against a throwaway planner instance.
 
 #include "harness/Variants.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Variants.h
 /// The planner variants a problem runs: every [planner] instance in every connection mode,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # OMPL adapters of the steering math; no world, no FCL.
 kinosteer_add_component(ompl
   SOURCES DubinsStateSpace.cpp ReedsSheppStateSpace.cpp UnicycleSinusoidStateSpace.cpp

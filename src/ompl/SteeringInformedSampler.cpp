@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "kinosteer/ompl/SteeringInformedSampler.h"
 
 #include <ompl/base/goals/GoalState.h>

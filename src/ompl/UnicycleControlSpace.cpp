@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "kinosteer/ompl/UnicycleControlSpace.h"
 
 #include <cstring>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
 
 #include <ompl/util/Exception.h>

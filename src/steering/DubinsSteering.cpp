@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "kinosteer/steering/DubinsSteering.h"
 
 #include <algorithm>

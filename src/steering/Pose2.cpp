@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "kinosteer/steering/Pose2.h"
 
 #include "detail/Pose2Fast.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "kinosteer/steering/Quartic.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reeds–Shepp candidate formulas (Reeds & Shepp 1990, §8) in the start frame scaled by
 // 1/ρ: the goal is (x, y, φ), s = sin φ, c = cos φ. Two circle-centre vectors recur:
 //   A = (x − s, y − 1 + c)   start's left circle → goal's left circle

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file CommandLine.h
 /// The one command-line layer of Kinosteer's tools (kinosteer_analyze, kinosteer_benchmark,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_benchmark CONFIG.cfg [options]: runs an OMPL.app-style benchmark config in both
 // connection modes and writes an OMPL benchmark log (for ompl_benchmark_statistics and
 // Planner Arena) plus a planner quality report.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_report LOG... [--output DIR]: rebuilds report.html and summary.json from OMPL
 // benchmark logs written by kinosteer_benchmark; with several logs, a side-by-side
 // comparison (per planner and mode, one column group per log).

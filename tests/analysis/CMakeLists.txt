@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 kinosteer_add_test(analysis_Controllability_test SOURCES Controllability_test.cpp)
 kinosteer_add_test(analysis_Riccati_test SOURCES Riccati_test.cpp)
 kinosteer_add_test(analysis_HjbGridSolver_test SOURCES HjbGridSolver_test.cpp)

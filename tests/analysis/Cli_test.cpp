@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Runs the built kinosteer_analyze and checks its output and exit codes.
 
 #include <gtest/gtest.h>

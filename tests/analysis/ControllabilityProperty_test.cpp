@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Controllability against independent answers: systems built with a known controllable
 // dimension k (a controllable pair beside an undriven block, hidden by a random similarity),
 // and the classic ill-conditioned case where the Kalman matrix is Vandermonde. The staircase,

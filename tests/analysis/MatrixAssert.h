@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file MatrixAssert.h
 /// Matrix comparison for tests: a ::testing::AssertionResult that prints both matrices

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # kinosteer_cli_test(NAME RC STDOUT_REGEX STDERR_REGEX ARGS...): runs kinosteer_analyze ARGS.
 set(KINOSTEER_CLI_CHECK "${CMAKE_CURRENT_SOURCE_DIR}/check_command.cmake" CACHE INTERNAL "")
 function(kinosteer_cli_test name rc stdout stderr)

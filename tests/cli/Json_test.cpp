@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The one JSON writer (detail/Json.h): escaping, UTF-8, numbers, the non-finite policy, misuse;
 // its output parsed back by Python's json module (an independent parser), and summary.json of
 // experiments and planners whose names hold `\`, a tab, `"`, a newline and non-ASCII text.

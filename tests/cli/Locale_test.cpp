@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Numbers in and out under a German locale (',' as the decimal point, '.' grouping thousands),
 // as a host program that calls setlocale(LC_ALL, "de_DE.UTF-8") has it: configs parse, logs
 // and sidecars are written and read, JSON and reports are written, all with '.' decimals.

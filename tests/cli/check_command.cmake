@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs one command and checks its exit code and output.
 #   cmake -DCOMMAND="prog@@arg1@@arg2" -DEXPECT_RC=0 -DEXPECT_STDOUT=regex -DEXPECT_STDERR=regex
 #         [-DREJECT_STDOUT=regex] -P check_command.cmake

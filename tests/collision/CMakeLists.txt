@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 set(_collision_data "${CMAKE_CURRENT_SOURCE_DIR}/data")
 foreach(_t Loading StateCheck ContinuousMotion ControlPropagation SweptRegion)
   kinosteer_add_test(collision_${_t}_test SOURCES ${_t}_test.cpp TIMEOUT 900)

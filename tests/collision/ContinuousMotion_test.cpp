@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The continuous validator against dense 1 mm sampling with the exact reference: random arc
 // and straight segments through cluttered worlds (0 missed collisions, 0 false collisions
 // beyond the documented margin), exact Dubins and Reeds–Shepp motions through OMPL's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Continuous checking of propagated control segments (ContinuousControlPropagator): the
 // step that OMPL's propagateWhileValid would accept although it cuts through a thin wall is
 // rejected; random car steps through cluttered worlds agree with dense 1 mm sampling (0

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Worlds, footprints, configs and resources: the text format, OMPL.app's meshes and
 // configs (Maze, BugTrap, RandomPolygons) with their planar conventions, and bad input.
 

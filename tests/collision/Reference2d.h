@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Reference2d.h
 /// An exact 2-D reference for the collision tests, written independently of the library's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // State checks against an exact 2-D reference: validity on ≥ 10⁵ seeded random poses with 0
 // mismatches, the clearance never above the exact signed distance and close to it, the
 // FCL 0.7 axis-aligned-box case, concurrency, and the OMPL StateValidityChecker.

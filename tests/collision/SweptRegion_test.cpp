@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Swept regions of rigid motion pieces against dense sampling: the swept hull contains every
 // sample of the moving polygon (≥ 10⁴ seeded cases: straights, arcs with |ψ| near π/2,
 // tiny ψ, pure rotations, several turns, negative speeds, lateral velocity), the swept box

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file WorldFixtures.h
 /// Seeded random cluttered worlds kept twice: as a kinosteer World and as the exact

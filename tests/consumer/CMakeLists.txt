@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A downstream project: what a user writes to use Kinosteer from its installed package.
 # Each component is asked for on its own first, so that its programs link only what it needs
 # (run_consumer.cmake checks their loaded libraries with ldd).

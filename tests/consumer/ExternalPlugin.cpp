@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A system plugin written outside the project, built against the installed package: a
 // Dubins car whose turning radius doubles with `wide = 1`. The harness loads it by name.
 #include <kinosteer/collision/PathTraversal.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Uses only the analysis component: the double integrator's CARE has the closed form
 // P = [[√3, 1], [1, √3]] for Q = I, R = 1.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The drop-in recipe: an RRT* program written for OMPL's ReedsSheppStateSpace with its own
 // validity checker (a car covered by three discs, boxes as obstacles, a safety margin).
 // Two lines swap in Kinosteer's exact Reeds–Shepp space and the footprint motion validator;

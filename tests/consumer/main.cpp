@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Uses the installed package the way a downstream planner would: Kinosteer's spaces in
 // an OMPL SimpleSetup, plus the raw steering functions.
 #include <ompl/base/ScopedState.h>

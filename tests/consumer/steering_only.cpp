@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Uses only the steering component: the pure math, no OMPL. Its link line and its loaded
 // libraries (checked by run_consumer.cmake with ldd) must name no OMPL, FCL, assimp or Boost.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // poseAlong (heading cos/sin carried from segment to segment, one sin/(1 − cos) per arc)
 // against segment-by-segment advanceArc and against long double integration of the same path;
 // the library's one arc closed form (detail::advanceTwist) against the exact integral.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The one number parser: whole-text finite doubles, everything else named.
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 kinosteer_add_test(double_integrator_FixedFinalState_test SOURCES FixedFinalState_test.cpp)
 kinosteer_add_test(double_integrator_StateSpace_test SOURCES StateSpace_test.cpp)
 kinosteer_add_test(double_integrator_LqrSteering_test SOURCES LqrSteering_test.cpp)

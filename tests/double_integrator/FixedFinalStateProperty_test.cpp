@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Property test of the fixed-final-state connection over ~10⁶ random and structured pairs:
 // solve() never throws for distinct states, τ* minimizes c(τ) = τ + α/τ − β/τ² + γ/τ³ (a
 // stationary point to 1e-6 relative in τ, never beaten on a dense grid, a root of the cost

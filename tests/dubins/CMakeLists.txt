@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 kinosteer_add_test(dubins_DubinsSteering_test SOURCES DubinsSteering_test.cpp)
 if(KINOSTEER_LONG_TESTS)
   # 100× the cases: 1.2·10⁷ random and 2.4·10⁶ structured pairs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The fast word selection of DubinsSteering (bound-ordered pruning, LSL/RSR lengths from
 // sign tests in distance(), snap penalty) against a brute-force evaluation of all six words
 // (candidates()), and the near pair whose split identity the kArcSnap slack used to break.

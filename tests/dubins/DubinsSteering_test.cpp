@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Property tests of the Dubins solver: ends at the goal, never longer than OMPL 1.5.2's
 // path (where OMPL's reaches the goal), optimal sub-paths, candidate ordering, bad input.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The symmetric Dubins space (OMPL's DubinsStateSpace(ρ, true), OMPL.app's
 // `dubinssymmetric`): distance = min of both forward directions, equal to OMPL's; exact
 // symmetry; the path (forward a→b, or b→a driven backwards) starts at a, ends at b, is

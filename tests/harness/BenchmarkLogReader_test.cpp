@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The log reader is the inverse of the writer: writer → reader → writer is byte-identical,
 // the parsed experiment holds the written figures, and a malformed log is refused with
 // FILE:LINE and what was expected. The drawing sidecar round-trips the same way.

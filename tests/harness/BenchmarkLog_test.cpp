@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The log writer against the real checker: /usr/bin/ompl_benchmark_statistics (ompl-demos)
 // must turn our log into a database with the experiment, both planners, their runs and
 // the progress samples.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 kinosteer_add_test(harness_IniConfig_test SOURCES IniConfig_test.cpp)
 kinosteer_add_test(harness_PlannerConfig_test SOURCES PlannerConfig_test.cpp)
 kinosteer_add_test(harness_BenchmarkLog_test SOURCES BenchmarkLog_test.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The lqr_double_integrator plugin loaded through the harness's PluginLoader: its keys are
 // validated, its steering space is the exact fixed-final-state connection, and both
 // traversals (analytical connections and propagated steps) follow the exact motion with

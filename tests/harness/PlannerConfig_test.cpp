@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The [planner] section read by OMPL.app's rules (BenchmarkOptions::readOptions).
 #include <gtest/gtest.h>
 

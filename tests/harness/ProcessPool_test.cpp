@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The process pool: every task runs in its own child; bytes come back; an exception, a
 // signal, a time overrun and an address-space limit are reported, and the pool goes on.
 

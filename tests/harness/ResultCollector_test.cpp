@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Child outcomes into the log: a complete record is a run; a truncated or corrupt message,
 // a signal, a kill and a run's own error are crashed runs with their reason, never half-read.
 

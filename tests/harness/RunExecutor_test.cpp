@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One real planner run in this process (no fork): the record holds what the log needs, and
 // survives its wire form.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The run record's wire form: exact round trips (tabs, newlines, NaN, ±∞, empty lists) and
 // every truncated or corrupted message rejected.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # kinosteer_benchmark plans the lqr_double_integrator plugin (loaded by name through the
 # PluginLoader): both connection modes run, every analytical planner solves every run, the
 # log passes ompl_benchmark_statistics, and the sidecar holds the best paths.

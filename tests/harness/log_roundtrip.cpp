@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // harness_log_roundtrip LOG OUT: reads an OMPL benchmark log and writes it again, for the
 // byte-identity check of the reader on the logs of real kinosteer_benchmark runs.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A run that exceeds [benchmark] mem_limit is recorded as crashed, with the reason, and the
 # benchmark goes on: every run of tiny.cfg under a 1 MB limit fails, the exit status is 0,
 # and the log (all runs crashed, status CRASH) loads in ompl_benchmark_statistics.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # kinosteer_benchmark follows OMPL.app's config semantics (data/omplapp_semantics.cfg); the
 # log carries what OMPL's Benchmark records, and control costs are in the geometric unit.
 #   -DBENCH=kinosteer_benchmark -DCONFIG=omplapp_semantics.cfg -DTINY=tiny.cfg -DWORK=dir

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: BSD-3-Clause
 """The planner matrix: every planner name kinosteer_benchmark offers (--list-planners) on one
 system, in short runs of an easy problem. Every variant of every planner either runs and solves,
 or is refused with a reason; no run crashes, except the runs of planners whose crash the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # kinosteer_report on the logs of real kinosteer_benchmark runs:
 # - the reader round-trips the real logs byte for byte;
 # - one log and its sidecar rebuild the benchmark's own report.html and summary.json exactly;

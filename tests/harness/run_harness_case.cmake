@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs kinosteer_benchmark on a config built from tiny.cfg with one line replaced or added,
 # and checks the exit code, the message, and that no output was left behind on failure.
 #   -DBENCH=exe -DBASE=tiny.cfg -DWORK=dir -DEDIT="s/old/new/" or -DAPPEND="[problem]key=value"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Runs kinosteer_report on a copy of a log (and its sidecar) with one text replaced, and
 # checks the exit code, the message, and that nothing was written on failure.
 #   -DREPORT=exe -DLOG=base.log -DWORK=dir [-DFROM=text -DTO=text] (edit the log)

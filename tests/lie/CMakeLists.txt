@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 kinosteer_add_test(lie_LieBracket_test SOURCES LieBracket_test.cpp)
 
 # kinosteer_analyze larc, run as a subprocess (exit codes and output content).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze larc: output content, verdicts and exit codes.
 
 #include <gtest/gtest.h>

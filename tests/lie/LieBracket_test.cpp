@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Dual numbers, Jacobians and Lie brackets by forward-mode AD, the Lyndon basis, the rank
 // test and the LARC verdicts of the built-in systems.
 

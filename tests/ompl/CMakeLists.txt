@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 kinosteer_add_test(ompl_CarStateSpaces_test SOURCES CarStateSpaces_test.cpp TIMEOUT 900)
 # Replaces operator new: not meaningful under AddressSanitizer, which owns the allocator.
 if(NOT KINOSTEER_SANITIZE)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The Dubins and Reeds–Shepp OMPL adapters: OMPL's own sanityChecks() at 1e-9, flags,
 // drop-in agreement with OMPL's classes, interpolation details, the exact-path motion
 // validator, and real OMPL planners (geometric and steered control) on both spaces.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The RRT* swap (issue 11): an RRT* program with its own StateValidityChecker and OMPL's
 // DiscreteMotionValidator, on the parking lot of configs/default.cfg, with OMPL's
 // DubinsStateSpace / ReedsSheppStateSpace and then with Kinosteer's in their place — same

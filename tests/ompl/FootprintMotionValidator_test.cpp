@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // SteeringMotionValidator's footprint mode and makeSteeringMotionValidator(): with a user's
 // own StateValidityChecker that rejects states closer than ε to thin walls, a motion the
 // validator accepts at δ ≤ ε never comes closer than ε − δ to a wall anywhere (dense

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Informed sampling on the steering spaces (SteeringInformedSampler.h): admissibility of the
 // lower bounds on random pairs and chains, uniformity and reach of the sampler against
 // rejection-filtered uniform samples, the measure bound, the type-id rule of the drop-in case,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // distance(), interpolate() and the raw solvers must not allocate: this program replaces
 // the global operator new with a counting one and checks the count stays put.
 

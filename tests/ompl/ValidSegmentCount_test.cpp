@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // validSegmentCount of every steering space against OMPL's own rule: on seeded random and
 // structured pairs (U-turns, pure rotations, near pairs, long straights) and several
 // longest-valid-segment fractions, our count is never below the count of OMPL's

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # OMPL.app's shipped 2-D configs, unchanged, read in place from the shared data: each runs
 # (one short run a planner), its log goes through ompl_benchmark_statistics, and the
 # database has a run for every planner of the config; dynamic_car is refused before

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # One OMPL.app config, unchanged: kinosteer_benchmark with one 1.5 s run a planner, then
 # ompl_benchmark_statistics on its log.
 file(REMOVE_RECURSE "${WORK}")

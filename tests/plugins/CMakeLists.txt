@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The contract every system plugin must keep, checked on each built plugin through the
 # harness's loader: analytical traversals follow interpolate() and respect their speed
 # bounds; control traversals follow propagate() and respect theirs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A deliberately mismatched system plugin, compiled once per KINOSTEER_MISMATCH case:
 //   ompl      the descriptor claims other OMPL headers (1.6.0)
 //   layout    another compiler and a larger SystemSetup (as from another header version)

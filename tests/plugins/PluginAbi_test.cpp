@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The loader refuses plugins built differently from the harness, before it creates anything,
 // and names both sides; every plugin the project builds carries a matching descriptor.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The plugin contract, for every system plugin the loader finds:
 // - SystemSetup::traversal(a, b) is the motion interpolate() draws: its pose at t equals
 //   the steering space's interpolate(a, b, t / T), it starts at a and ends where

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 kinosteer_add_test(reeds_shepp_ReedsSheppSteering_test SOURCES ReedsSheppSteering_test.cpp)
 if(KINOSTEER_LONG_TESTS)
   add_test(NAME reeds_shepp_ReedsSheppSteering_long COMMAND reeds_shepp_ReedsSheppSteering_test)

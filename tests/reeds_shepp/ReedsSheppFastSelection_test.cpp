@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The pruned Reeds–Shepp selection (shared image quantities, sign pre-tests before the
 // arctangents, exact-length bounds) against a brute-force evaluation of every formula
 // image (candidates(): all 44 evaluations, which cover the 48 words), plain and weighted.

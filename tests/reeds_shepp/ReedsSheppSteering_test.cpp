@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Property tests of the Reeds–Shepp solver: ends at the goal, never longer than OMPL
 // 1.5.2's path (where OMPL's reaches the goal), ≤ Dubins (where Dubins' reaches it),
 // symmetric, optimal sub-paths, the short-straight-move bug of OMPL fixed, weighted costs,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file CarCases.h
 /// Seeded random and structured pose pairs for the car steering tests, and conversions of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file OmplIsolation.h
 /// Runs OMPL reference computations in a child process. Debian's OMPL 1.5.2 is built with

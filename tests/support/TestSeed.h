@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file TestSeed.h
 /// Seeds for the randomized tests: fixed by default, overridable with KINOSTEER_TEST_SEED,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 kinosteer_add_test(unicycle_UnicycleSinusoidSteering_test SOURCES UnicycleSinusoidSteering_test.cpp)
 kinosteer_add_test(unicycle_UnicycleSinusoidStateSpace_test SOURCES UnicycleSinusoidStateSpace_test.cpp)
 kinosteer_add_test(unicycle_UnicycleSinusoidPropagator_test SOURCES UnicycleSinusoidPropagator_test.cpp)

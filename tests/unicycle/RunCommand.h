@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file RunCommand.h
 /// Runs a shell command for the command-line tests and captures stdout, stderr and the exit

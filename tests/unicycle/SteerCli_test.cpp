@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // kinosteer_analyze steer --system unicycle_sinusoid: output content and exit codes.
 
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The unicycle propagator and control space: closed-form arcs, steered maneuvers that end at
 // their target, re-propagation from intermediate states, and control planners (RRT, EST,
 // PDST) that extend along the sinusoidal maneuver with exact goal arrival.

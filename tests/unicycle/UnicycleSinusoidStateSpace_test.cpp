@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The OMPL state space of sinusoidal unicycle steering: honest flags, OMPL's sanity checks,
 // distance = maneuver cost, exact interpolation, and a geometric RRT with exact arrival.
 

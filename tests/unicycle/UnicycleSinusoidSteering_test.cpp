@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Murray–Sastry sinusoidal steering of the bounded unicycle: exact arrival, input bounds,
 // closed form versus an independent RK4 integration, arc length, phase recovery, bad input.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ControlSystems.h
 /// Built-in driftless control-affine systems ẋ = Σ uᵢ gᵢ(x) for the Lie algebra rank

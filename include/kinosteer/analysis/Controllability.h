@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Controllability.h
 /// Controllability of a linear time-invariant system ẋ = Ax + Bu: the Kalman rank test

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file DoubleIntegratorHjb.h
 /// The one-axis double integrator ẋ = v, v̇ = u as a 2-D HJB problem: minimum time with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Dual.h
 /// Forward-mode automatic differentiation with dual numbers a + b·ε, ε² = 0.

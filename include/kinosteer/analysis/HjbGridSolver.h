@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file HjbGridSolver.h
 /// A grid solver of the stationary Hamilton–Jacobi–Bellman equation of a two-dimensional

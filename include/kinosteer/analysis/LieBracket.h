@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file LieBracket.h
 /// Vector fields, their Lie brackets by forward-mode automatic differentiation, and the Lie

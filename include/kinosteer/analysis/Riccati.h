@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Riccati.h
 /// The continuous algebraic Riccati equation (CARE) of the infinite-horizon LQR problem

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file CarConnector.h
 /// Obstacle-aware analytical connection of car-like systems: when the optimal steering word

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file CollisionChecker.h
 /// Exact state checks of a planar robot footprint against a World: overlap tests and a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file CollisionStateValidityChecker.h
 /// OMPL state validity checker backed by a CollisionChecker.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ContinuousControlPropagator.h
 /// Continuous collision checking of propagated control segments.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ContinuousMotionValidator.h
 /// Exact continuous collision checking along steering curves, by swept-region queries on the

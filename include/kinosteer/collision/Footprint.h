@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Footprint.h
 /// The planar shape of a robot in its own frame: the reference point (the point whose pose

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Geometry2.h
 /// Plain 2-D geometry of the collision area: points, axis-aligned boxes, convex polygons

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file MeshImport.h
 /// Reads triangle meshes (.dae, .stl, .obj and every other format assimp knows) the way

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file PathTraversal.h
 /// The generic interface the continuous motion validator checks: a planar motion

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file PlanarProblem.h
 /// The geometry of an OMPL.app-style planar problem: the keys of the [problem] section of a

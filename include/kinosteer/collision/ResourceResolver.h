@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ResourceResolver.h
 /// Finds resource files (meshes, world files) named by a configuration: first relative to

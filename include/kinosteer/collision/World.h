@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file World.h
 /// A planar obstacle world: boxes, discs, convex polygons and projected mesh triangles, all

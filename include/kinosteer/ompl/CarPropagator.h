@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file CarPropagator.h
 /// Control-side adapter shared by the Dubins and Reeds–Shepp cars: a (speed, curvature)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file DoubleIntegratorPropagator.h
 /// State propagator of the d-axis double integrator for OMPL's control planners: exact

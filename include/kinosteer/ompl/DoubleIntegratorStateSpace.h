@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file DoubleIntegratorStateSpace.h
 /// The OMPL state space of the d-axis double integrator for geometric planners:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file DubinsPropagator.h
 /// The Dubins car for OMPL's control planners: controls (speed ∈ [0, v], curvature

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file DubinsStateSpace.h
 /// Drop-in replacement for ompl::base::DubinsStateSpace (both of its modes): SE(2) with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file FootprintDisplacement.h
 /// How fast the points of a robot footprint move along a steering path, per unit of the

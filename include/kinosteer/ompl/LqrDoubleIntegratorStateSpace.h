@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file LqrDoubleIntegratorStateSpace.h
 /// The double-integrator state space for control planners (control::RRT, EST, PDST,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file MakeSteeringMotionValidator.h
 /// makeSteeringMotionValidator(): the footprint-mode SteeringMotionValidator for whichever

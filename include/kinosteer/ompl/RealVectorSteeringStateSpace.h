@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file RealVectorSteeringStateSpace.h
 /// The generic OMPL adapter for systems on Rⁿ with an analytical steering function — the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ReedsSheppPropagator.h
 /// The Reeds–Shepp car for OMPL's control planners: controls (speed ∈ [−v, v], curvature

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ReedsSheppStateSpace.h
 /// Drop-in replacement for ompl::base::ReedsSheppStateSpace: SE(2) with the Reeds–Shepp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file SE2SteeringStateSpace.h
 /// The generic OMPL adapter for systems on SE(2) with an analytical steering function:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file SteeringInformedSampler.h
 /// Informed sampling (Gammell, Barfoot & Srinivasa 2018, "Informed sampling for asymptotically

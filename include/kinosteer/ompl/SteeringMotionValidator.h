@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file SteeringMotionValidator.h
 /// A motion validator that checks the exact steering path between two states with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file SteeringSpaceHooks.h
 /// What generic code asks of a Kinosteer state space, as virtual hooks that each concrete

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file SteeringStatePropagator.h
 /// The one place that implements OMPL's `StatePropagator::steer()` signature.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file UnicycleControlSpace.h
 /// Controls of the bounded unicycle for OMPL's control planners: a constant (v, ω), or a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file UnicycleSinusoidPropagator.h
 /// Closed-form state propagation of the bounded unicycle for OMPL's control planners, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file UnicycleSinusoidStateSpace.h
 /// SE(2) with the geometry of Murray–Sastry sinusoidal steering of the bounded unicycle:

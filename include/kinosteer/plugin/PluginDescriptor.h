@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file PluginDescriptor.h
 /// What a system plugin was built with, exported by every plugin next to its factory and

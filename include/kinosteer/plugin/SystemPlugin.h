@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file SystemPlugin.h
 /// The interface of a Kinosteer system plugin: a shared module, found by name, that builds

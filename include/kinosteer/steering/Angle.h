@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Angle.h
 /// The one angle-wrapping helper of Kinosteer. Every heading, arc angle and angular

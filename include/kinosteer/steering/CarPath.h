@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file CarPath.h
 /// A car path made of circular arcs of one turning radius and straight lines: the result

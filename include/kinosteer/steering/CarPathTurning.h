@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file CarPathTurning.h
 /// The total absolute turning of a car path: what the heading component of a motion check

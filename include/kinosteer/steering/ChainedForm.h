@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ChainedForm.h
 /// The unicycle ẋ = v cosθ, ẏ = v sinθ, θ̇ = ω and its chained form (Murray & Sastry 1993,

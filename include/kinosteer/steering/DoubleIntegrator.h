@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file DoubleIntegrator.h
 /// The d-axis double integrator p̈ = a: state x = (p, v) ∈ R^{2d} (positions in m, then

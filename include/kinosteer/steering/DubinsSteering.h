@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file DubinsSteering.h
 /// Shortest paths of the Dubins car (forward motion only, turning radius ρ): the six words

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file FixedFinalStateSteering.h
 /// Exact optimal connection of two double-integrator states with free final time

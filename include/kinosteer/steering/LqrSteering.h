@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file LqrSteering.h
 /// LQR steering of the d-axis double integrator (Perez et al. 2012, "LQR-RRT*"): gains

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Pose2.h
 /// A planar pose (x, y, θ) and the closed-form motion of a car along a circular arc or a

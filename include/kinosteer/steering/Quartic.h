@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file Quartic.h
 /// The quartic kernels of the fixed-final-state double-integrator connection, both

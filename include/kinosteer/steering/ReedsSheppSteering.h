@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ReedsSheppSteering.h
 /// Shortest (or cost-weighted) paths of the Reeds–Shepp car, which drives forward and in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file SymmetricDubinsSteering.h
 /// The steering of kinosteer::DubinsStateSpace: the forward Dubins path, or — in symmetric

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file UnicycleSinusoidSteering.h
 /// Exact steering of the bounded unicycle ẋ = v cosθ, ẏ = v sinθ, θ̇ = ω, |v| ≤ v_max,
