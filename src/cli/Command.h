@@ -4,6 +4,7 @@
 // src/cli/Cmd*.cpp and registers itself with a static RegisterCommand; each system that
 // `steer` can solve registers a RegisterSteerSystem. Adding one never edits main.cpp.
 
+#include <algorithm>
 #include <functional>
 #include <map>
 #include <ostream>
@@ -12,11 +13,27 @@
 #include <vector>
 
 #include "CommandLine.h"
+#include "detail/Parse.h"
 
 namespace kinosteer::cli
 {
     /// Bad command-line usage: printed with the subcommand's usage text, exit code 2.
     using tools::UsageError;
+
+    /// Throws std::runtime_error (exit status 1) unless a steering result reaches its goal:
+    /// @p endError (m, or the system's own mixed measure) at most 1e-6 of @p scale (the
+    /// query's size, at least 1). A query beyond what double precision serves (a turning
+    /// radius of 1e-300 beside metre-sized moves, coordinates of 1e308) then fails with the
+    /// figures instead of printing a wrong answer with status 0.
+    inline void requireReached(const std::string &system, double endError, double scale, const std::string &what)
+    {
+        const double s = std::max(1.0, scale);
+        if (!(endError <= 1e-6 * s))
+            throw std::runtime_error(system + ": the computed path misses the goal by " +
+                                     formatPrecision(endError, 6) + " (" + what +
+                                     "): the query is outside the range double precision serves; "
+                                     "use coordinates and radii within about 1e12 of each other");
+    }
 
     /// Parsed "--key value" / "--key=value" / "--flag" arguments of one subcommand, through
     /// the tools' shared command-line layer (tools::CommandLine).

@@ -7,6 +7,7 @@
 
 #include "Command.h"
 #include "detail/Json.h"
+#include "detail/Parse.h"
 #include "kinosteer/steering/Angle.h"
 #include "kinosteer/steering/DubinsSteering.h"
 #include "kinosteer/steering/ReedsSheppSteering.h"
@@ -69,6 +70,9 @@ namespace kinosteer::cli
             const CarPath &p = best.path;
             const Pose2 end = endPose(from, p);
             const double err = endError(end, to, steer.turningRadius());
+            const double rho = steer.turningRadius();
+            requireReached(system, err, std::hypot(to.x - from.x, to.y - from.y) + rho * kPi,
+                           "turning radius " + formatPrecision(rho, 6));
             const double cost = steer.cost(best);
             std::size_t n = 0;
             if (args.has("all"))

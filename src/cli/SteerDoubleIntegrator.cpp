@@ -7,6 +7,7 @@
 
 #include "Command.h"
 #include "detail/Json.h"
+#include "detail/Parse.h"
 #include "kinosteer/steering/FixedFinalStateSteering.h"
 #include "kinosteer/steering/LqrSteering.h"
 
@@ -42,10 +43,14 @@ namespace kinosteer::cli
             const bool asJson = args.has("json");
             if (mode == "exact")
             {
+                for (const char *lqrOnly : {"q-pos", "q-vel", "dt", "max-duration", "tolerance"})
+                    if (args.has(lqrOnly))
+                        throw UsageError(std::string("--") + lqrOnly + " applies to --mode lqr only");
                 const FixedFinalStateSteering<D> steering(limits, r);
                 const auto path = steering.solve(from, to);
                 const auto end = path.stateAt(path.duration);
                 const double err = (end - to).norm();
+                requireReached("lqr_double_integrator", err, (to - from).norm(), "exact connection");
                 if (asJson)
                 {
                     json.beginObject();
@@ -71,6 +76,11 @@ namespace kinosteer::cli
             const double tolerance = args.number("tolerance", 1e-3);
             if (!(dt > 0.0) || !(maxDuration > 0.0) || !(tolerance > 0.0))
                 throw UsageError("--dt, --max-duration and --tolerance must be positive");
+            // The rollout takes max-duration / dt steps at most: keep it finite and affordable.
+            constexpr double kMaxSteps = 1e7;
+            if (!(maxDuration / dt <= kMaxSteps))
+                throw UsageError("--max-duration / --dt = " + formatPrecision(maxDuration / dt, 6) +
+                                 " steps, more than the limit of 10000000: raise --dt or lower --max-duration");
             const auto roll = steering.rollout(from, to, dt, maxDuration, tolerance);
             if (asJson)
             {

@@ -51,6 +51,8 @@ namespace kinosteer::cli
             const Pose2 end = steering.poseAt(from, m, m.duration());
             const double endError =
                 std::hypot(end.x - to.x, end.y - to.y) + std::fabs(angleDiff(end.theta, to.theta));
+            requireReached("unicycle_sinusoid", endError, std::hypot(to.x - from.x, to.y - from.y) + kPi,
+                           "end error in m + rad");
             double peakV = 0.0;
             double peakW = 0.0;
             for (int i = 0; i <= kBoundCheckSamples; ++i)

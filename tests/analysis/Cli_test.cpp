@@ -208,3 +208,38 @@ TEST(AnalyzeCli, LqrBeyondDoublePrecisionIsAnErrorNotAnAnswer)
     const Result ok = run("lqr --A '0 1; 0 0' --B '0; 1' --Q '1 0; 0 1' --R '1e-8' --json");
     ASSERT_EQ(ok.code, 0) << ok.out;
 }
+
+TEST(AnalyzeCli, SteeringOutsideDoublePrecisionIsAnError)
+{
+    // A radius of 1e-300 beside a 3.6 m move, or a goal 1e308 m away, cannot be served in
+    // double precision: the path would miss its goal. Refused, never printed with status 0.
+    Result r = run("steer --system dubins --from 0,0,0 --to 2,3,0 --radius 1e-300 --json");
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_TRUE(contains(r.out, "misses the goal by 3.60555 (turning radius 1e-300)")) << r.out;
+    r = run("steer --system dubins --from 0,0,0 --to 1e308,0,0");
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_TRUE(contains(r.out, "outside the range double precision serves")) << r.out;
+    r = run("steer --system reeds_shepp --from 0,0,0 --to 1e300,1,0 --json");
+    EXPECT_EQ(r.code, 1) << r.out;
+    // Large but servable queries still answer exactly.
+    r = run("steer --system dubins --from 0,0,0 --to 1e6,0,0 --json");
+    EXPECT_EQ(r.code, 0) << r.out;
+    EXPECT_EQ(jsonNumber(r.out, "length"), 1e6) << r.out;
+}
+
+TEST(AnalyzeCli, LqrRolloutLimitsAndExactModeOptions)
+{
+    // 60 s at dt = 1e-9 would be 6e10 steps (it used to report 0 steps, not reached, status 0).
+    Result r = run("steer --system lqr_double_integrator --from 0,0 --to 1,0 --dt 1e-9");
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_TRUE(contains(r.out, "--max-duration / --dt = 6e+10 steps, more than the limit")) << r.out;
+    r = run("steer --system lqr_double_integrator --from 0,0 --to 1,0 --max-duration 1e308");
+    EXPECT_EQ(r.code, 2) << r.out;
+    // Options of the LQR rollout are not silently ignored by the exact connection.
+    r = run("steer --system lqr_double_integrator --from 0,0 --to 1,0 --mode exact --dt 0");
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_TRUE(contains(r.out, "--dt applies to --mode lqr only")) << r.out;
+    r = run("steer --system lqr_double_integrator --from 0,0 --to 1,0 --mode exact --q-pos -1");
+    EXPECT_EQ(r.code, 2) << r.out;
+    EXPECT_TRUE(contains(r.out, "--q-pos applies to --mode lqr only")) << r.out;
+}
