@@ -9,5 +9,8 @@ foreach(_dir IN LISTS _kinosteer_plugin_dirs)
     add_subdirectory("${_dir}")
     get_filename_component(_name "${_dir}" NAME)
     add_dependencies(kinosteer_plugins kinosteer_system_${_name})
+    # The built-in systems share their parameter defaults with kinosteer_analyze
+    # (src/detail/SystemDefaults.h, private).
+    target_include_directories(kinosteer_system_${_name} PRIVATE "${PROJECT_SOURCE_DIR}/src")
   endif()
 endforeach()

@@ -12,13 +12,15 @@
 #include "kinosteer/ompl/SteeringMotionValidator.h"
 #include "kinosteer/collision/PathTraversal.h"
 #include "kinosteer/plugin/SystemPlugin.h"
+#include "detail/SystemDefaults.h"
 
 namespace kinosteer::plugins
 {
     inline std::vector<plugin::KeyDoc> carKeys()
     {
-        return {{"turningradius", "turning radius ρ in metres (OMPL.app's key; default 1)"},
-                {"speed", "forward speed of the car in m/s (default 1)"},
+        using defaults::withDefault;
+        return {{"turningradius", withDefault("turning radius ρ in metres, OMPL.app's key", defaults::car::kTurningRadius)},
+                {"speed", withDefault("forward speed of the car in m/s", defaults::car::kSpeed)},
                 {"propagation_step", "control propagation step in seconds (default 0.1)"},
                 {"alternative_words", "steered control planners try up to this many longer words when the "
                                       "shortest collides (default 0: shortest only)"},
@@ -38,7 +40,7 @@ namespace kinosteer::plugins
                                  std::shared_ptr<Space> controlStateSpace = nullptr)
     {
         const double rho = space->turningRadius();
-        const double speed = positiveNumber(keys, "speed", 1.0);
+        const double speed = positiveNumber(keys, "speed", defaults::car::kSpeed);
         space->setBounds(bounds);
         if (!controlStateSpace)
             controlStateSpace = space;

@@ -44,6 +44,7 @@
 #include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
 #include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
 #include "kinosteer/plugin/SystemPlugin.h"
+#include "detail/SystemDefaults.h"
 
 namespace kinosteer::plugins
 {
@@ -136,12 +137,15 @@ namespace kinosteer::plugins
         }
         std::vector<plugin::KeyDoc> keys() const override
         {
-            return {{"a_max", "acceleration bound per axis |a_i| <= a_max, m/s^2 (default 1)"},
-                    {"v_max", "speed bound per axis |v_i| <= v_max, m/s (default 2)"},
-                    {"energy_weight", "r of the fixed-final-state cost tau + r*integral(|a|^2), s^5/m^2 (default 1)"},
-                    {"lqr.q_position", "LQR state weight on the positions, Q = diag(q_p I, q_v I) (default 1)"},
-                    {"lqr.q_velocity", "LQR state weight on the velocities (default 1)"},
-                    {"lqr.r", "LQR control weight, R = r I (default 1)"},
+            using defaults::withDefault;
+            namespace d = defaults::double_integrator;
+            return {{"a_max", withDefault("acceleration bound per axis |a_i| <= a_max, m/s^2", d::kAMax)},
+                    {"v_max", withDefault("speed bound per axis |v_i| <= v_max, m/s", d::kVMax)},
+                    {"energy_weight",
+                     withDefault("r of the fixed-final-state cost tau + r*integral(|a|^2), s^5/m^2", d::kEnergyWeight)},
+                    {"lqr.q_position", withDefault("LQR state weight on the positions, Q = diag(q_p I, q_v I)", d::kQPosition)},
+                    {"lqr.q_velocity", withDefault("LQR state weight on the velocities", d::kQVelocity)},
+                    {"lqr.r", withDefault("LQR control weight, R = r I", d::kLqrR)},
                     {"lqr.piece_steps", "longest LQR steering piece of steer(), in propagation steps (default 10)"},
                     {"control_distance",
                      "distance of the control planners: lqr (cost-to-go (x-y)'P(x-y), default) or "
@@ -164,12 +168,13 @@ namespace kinosteer::plugins
                 limits.pLow(i) = bounds.low[i];
                 limits.pHigh(i) = bounds.high[i];
             }
-            limits.aMax = positive("a_max", 1.0);
-            limits.vMax = positive("v_max", 2.0);
-            const double energyWeight = positive("energy_weight", 1.0);
-            const double qp = positive("lqr.q_position", 1.0);
-            const double qv = positive("lqr.q_velocity", 1.0);
-            const double lqrR = positive("lqr.r", 1.0);
+            namespace d = defaults::double_integrator;
+            limits.aMax = positive("a_max", d::kAMax);
+            limits.vMax = positive("v_max", d::kVMax);
+            const double energyWeight = positive("energy_weight", d::kEnergyWeight);
+            const double qp = positive("lqr.q_position", d::kQPosition);
+            const double qv = positive("lqr.q_velocity", d::kQVelocity);
+            const double lqrR = positive("lqr.r", d::kLqrR);
             const int pieceSteps = static_cast<int>(wholeSteps("lqr.piece_steps", 10));
             const std::string controlDistance = keys.string("control_distance", "lqr");
             if (controlDistance != "lqr" && controlDistance != "fixed_final_state")

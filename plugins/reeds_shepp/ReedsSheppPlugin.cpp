@@ -19,16 +19,16 @@ namespace kinosteer::plugins
         std::vector<plugin::KeyDoc> keys() const override
         {
             auto k = carKeys();
-            k.push_back({"reverse_weight", "weight of reverse driving in the connection cost (default 1)"});
-            k.push_back({"cusp_cost", "cost added per gear switch, metres (default 0)"});
+            k.push_back({"reverse_weight", defaults::withDefault("weight of reverse driving in the connection cost", defaults::reeds_shepp::kReverseWeight)});
+            k.push_back({"cusp_cost", defaults::withDefault("cost added per gear switch, metres", defaults::reeds_shepp::kCuspCost)});
             return k;
         }
         plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
         {
-            const double rho = positiveNumber(keys, "turningradius", 1.0);
+            const double rho = positiveNumber(keys, "turningradius", defaults::car::kTurningRadius);
             ReedsSheppCost cost;
-            cost.reverseWeight = keys.number("reverse_weight", 1.0);
-            cost.cuspCost = keys.number("cusp_cost", 0.0);
+            cost.reverseWeight = keys.number("reverse_weight", defaults::reeds_shepp::kReverseWeight);
+            cost.cuspCost = keys.number("cusp_cost", defaults::reeds_shepp::kCuspCost);
             if (cost.reverseWeight < 0.0)
                 keys.fail("reverse_weight", "must be >= 0");
             if (cost.cuspCost < 0.0)

@@ -7,6 +7,7 @@
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/ompl/SteeringMotionValidator.h"
 #include "kinosteer/plugin/SystemPlugin.h"
+#include "detail/SystemDefaults.h"
 #include "kinosteer/ompl/UnicycleControlSpace.h"
 #include "kinosteer/ompl/UnicycleSinusoidPropagator.h"
 #include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
@@ -23,8 +24,9 @@ namespace kinosteer::plugins
         }
         std::vector<plugin::KeyDoc> keys() const override
         {
-            return {{"v_max", "forward speed bound, m/s (default 1)"},
-                    {"omega_max", "turn rate bound, rad/s (default 1)"},
+            using defaults::withDefault;
+            return {{"v_max", withDefault("forward speed bound, m/s", defaults::unicycle::kVMax)},
+                    {"omega_max", withDefault("turn rate bound, rad/s", defaults::unicycle::kOmegaMax)},
                     {"propagation_step", "control propagation step in seconds (default 0.1)"},
                     {"min_control_steps", "minimum control duration in steps (default 1)"},
                     {"max_control_steps", "maximum control duration in steps (default 50)"}};
@@ -32,7 +34,8 @@ namespace kinosteer::plugins
         plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
         {
             auto positive = [&](const char *k, double fallback) { return plugin::positiveNumber(keys, k, fallback); };
-            const double vMax = positive("v_max", 1.0), omegaMax = positive("omega_max", 1.0);
+            const double vMax = positive("v_max", defaults::unicycle::kVMax),
+                         omegaMax = positive("omega_max", defaults::unicycle::kOmegaMax);
             auto space = std::make_shared<UnicycleSinusoidStateSpace>(vMax, omegaMax);
             space->setBounds(bounds);
             plugin::SystemSetup s;

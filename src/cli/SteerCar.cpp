@@ -8,6 +8,7 @@
 #include "Command.h"
 #include "detail/Json.h"
 #include "detail/Parse.h"
+#include "detail/SystemDefaults.h"
 #include "kinosteer/steering/Angle.h"
 #include "kinosteer/steering/DubinsSteering.h"
 #include "kinosteer/steering/ReedsSheppSteering.h"
@@ -26,7 +27,7 @@ namespace kinosteer::cli
 
         double radiusArg(const Args &args)
         {
-            const double r = args.number("radius", 1.0);
+            const double r = args.number("radius", defaults::car::kTurningRadius);
             if (!(r > 0.0))
                 throw UsageError("--radius must be > 0, got " + args.get("radius", ""));
             return r;
@@ -124,8 +125,8 @@ namespace kinosteer::cli
             {"radius", "reverse-weight", "cusp-cost"},
             [](const Args &args, std::ostream &out) {
                 ReedsSheppCost cost;
-                cost.reverseWeight = args.number("reverse-weight", 1.0);
-                cost.cuspCost = args.number("cusp-cost", 0.0);
+                cost.reverseWeight = args.number("reverse-weight", defaults::reeds_shepp::kReverseWeight);
+                cost.cuspCost = args.number("cusp-cost", defaults::reeds_shepp::kCuspCost);
                 if (cost.reverseWeight < 0.0)
                     throw UsageError("--reverse-weight must be >= 0");
                 if (cost.cuspCost < 0.0)

@@ -8,6 +8,7 @@
 #include "Command.h"
 #include "detail/Json.h"
 #include "detail/Parse.h"
+#include "detail/SystemDefaults.h"
 #include "kinosteer/steering/FixedFinalStateSteering.h"
 #include "kinosteer/steering/LqrSteering.h"
 
@@ -33,11 +34,13 @@ namespace kinosteer::cli
         template <int D>
         int solve(const Args &args, const std::vector<double> &fromV, const std::vector<double> &toV, std::ostream &out)
         {
-            const double aMax = args.number("a-max", 1.0);  // read in this order: the first bad one is reported
-            const double vMax = args.number("v-max", 1e9);
+            namespace d = defaults::double_integrator;
+            const double aMax = args.number("a-max", d::kAMax);  // read in this order: the first bad one is reported
+            const double vMax = args.number("v-max", d::kVMax);
             const auto limits = DoubleIntegratorLimits<D>::box(-1e9, 1e9, vMax, aMax);
-            const double r = args.number("r", 1.0);
             const std::string mode = args.get("mode", "lqr");
+            // --r is the energy weight of the exact connection and the LQR control weight.
+            const double r = args.number("r", mode == "exact" ? d::kEnergyWeight : d::kLqrR);
             const auto from = toVector<D>(fromV), to = toVector<D>(toV);
             kinosteer::detail::JsonWriter json(out);
             const bool asJson = args.has("json");
@@ -69,7 +72,7 @@ namespace kinosteer::cli
             }
             if (mode != "lqr")
                 throw UsageError("unknown --mode '" + mode + "' (known: lqr, exact)");
-            const double qp = args.number("q-pos", 1.0), qv = args.number("q-vel", 1.0);
+            const double qp = args.number("q-pos", d::kQPosition), qv = args.number("q-vel", d::kQVelocity);
             const auto steering = LqrSteering<D>::withWeights(limits, qp, qv, r);
             const double dt = args.number("dt", 0.01);
             const double maxDuration = args.number("max-duration", 60.0);

@@ -12,6 +12,7 @@
 
 #include "Command.h"
 #include "detail/Json.h"
+#include "detail/SystemDefaults.h"
 #include "kinosteer/steering/Angle.h"
 #include "kinosteer/steering/UnicycleSinusoidSteering.h"
 
@@ -36,8 +37,8 @@ namespace kinosteer::cli
         {
             const Pose2 from = poseArg(args, "from");
             const Pose2 to = poseArg(args, "to");
-            const double vMax = args.number("v-max", 1.0);
-            const double omegaMax = args.number("omega-max", 1.0);
+            const double vMax = args.number("v-max", defaults::unicycle::kVMax);
+            const double omegaMax = args.number("omega-max", defaults::unicycle::kOmegaMax);
             long samples = 0;
             if (args.has("samples"))
             {

@@ -243,3 +243,22 @@ TEST(AnalyzeCli, LqrRolloutLimitsAndExactModeOptions)
     EXPECT_EQ(r.code, 2) << r.out;
     EXPECT_TRUE(contains(r.out, "--q-pos applies to --mode lqr only")) << r.out;
 }
+
+TEST(AnalyzeCli, SteerDefaultsAreThePluginDefaults)
+{
+    // One table (src/detail/SystemDefaults.h) gives the plugins' [problem] defaults and these
+    // options' defaults. The double integrator's speed bound is 2 m/s in both: a 30 m
+    // rest-to-rest connection at its cost-optimal duration exceeds it, as with --v-max 2 and
+    // unlike an unbounded speed.
+    const std::string q = "steer --system lqr_double_integrator --from 0,0 --to 30,0 --mode exact --json";
+    const Result byDefault = run(q), explicitPlugin = run(q + " --v-max 2 --a-max 1 --r 1"), unbounded = run(q + " --v-max 1e9");
+    ASSERT_EQ(byDefault.code, 0) << byDefault.out;
+    EXPECT_EQ(byDefault.out, explicitPlugin.out);
+    EXPECT_TRUE(contains(byDefault.out, "\"within_limits\":false")) << byDefault.out;
+    EXPECT_TRUE(contains(unbounded.out, "\"within_limits\":true")) << unbounded.out;
+    // Cars and the unicycle: defaults equal the plugins' (radius 1, w_rev 1, cusp 0; v, ω 1).
+    const std::string rs = "steer --system reeds_shepp --from 0,0,0 --to -1,1,-1.57 --json";
+    EXPECT_EQ(run(rs).out, run(rs + " --radius 1 --reverse-weight 1 --cusp-cost 0").out);
+    const std::string uni = "steer --system unicycle_sinusoid --from 0,0,0 --to 0,1,0 --json";
+    EXPECT_EQ(run(uni).out, run(uni + " --v-max 1 --omega-max 1").out);
+}

@@ -57,6 +57,11 @@ if(TARGET kinosteer_benchmark)
            -P ${KINOSTEER_CLI_CHECK})
   add_test(NAME harness_list_keys COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@--list-keys@@dubins
            -DEXPECT_RC=0 "-DEXPECT_STDOUT=turningradius\t.*symmetric\t" -P ${KINOSTEER_CLI_CHECK})
+  # The defaults shown come from the same table as kinosteer_analyze steer's (SystemDefaults.h).
+  add_test(NAME harness_list_keys_defaults COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@--list-keys@@lqr_double_integrator
+           -DEXPECT_RC=0 "-DEXPECT_STDOUT=a_max\t[^\n]*[(]default 1[)]\n  v_max\t[^\n]*[(]default 2[)]" -P ${KINOSTEER_CLI_CHECK})
+  set_tests_properties(harness_list_keys_defaults PROPERTIES LABELS harness
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
   add_test(NAME harness_list_keys_unknown COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@--list-keys@@hovercraft
            -DEXPECT_RC=1 "-DEXPECT_STDERR=hovercraft" -P ${KINOSTEER_CLI_CHECK})
   add_test(NAME harness_list_planners COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@--list-planners
