@@ -85,19 +85,29 @@ namespace kinosteer::analysis
         Eigen::MatrixXd M = st.B; // the block that feeds the rows [k, n)
         while (k < n)
         {
-            Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeFullU);
-            const Eigen::VectorXd &sv = svd.singularValues();
+            // Rank-revealing QR with column pivoting (the staircase's classic decision): |R_ii|
+            // do not increase, and Q's first r columns span the directions reached.
+            const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(M);
+            const Eigen::Index p = std::min(M.rows(), M.cols());
             Eigen::Index r = 0;
-            while (r < sv.size() && sv(r) > st.tolerance)
+            while (r < p && std::fabs(qr.matrixQR()(r, r)) > st.tolerance)
                 ++r;
-            if (r < sv.size())
-                st.dropped = std::max(st.dropped, sv(r));
+            if (r < p)
+            {
+                // What is dropped: the trailing block of R (its norm bounds the rest's σ_max).
+                const Eigen::MatrixXd &R = qr.matrixQR();
+                double tail = 0.0;
+                for (Eigen::Index i = r; i < p; ++i)
+                    for (Eigen::Index j = i; j < M.cols(); ++j)
+                        tail += R(i, j) * R(i, j);
+                st.dropped = std::max(st.dropped, std::sqrt(tail));
+            }
             if (r == 0)
                 break;  // rows [k, n) are not reached: the uncontrollable part
-            st.margin = std::min(st.margin, sv(r - 1));
+            st.margin = std::min(st.margin, std::fabs(qr.matrixQR()(r - 1, r - 1)));
             // Rotate the rows [k, n) so the reached directions come first (a similarity: the
             // same rotation on the columns of A, and on Q).
-            const Eigen::MatrixXd U = svd.matrixU();
+            const Eigen::MatrixXd U = qr.householderQ();
             const Eigen::Index rest = n - k;
             st.A.bottomRows(rest) = U.transpose() * st.A.bottomRows(rest);
             st.A.rightCols(rest) = st.A.rightCols(rest) * U;

@@ -13,7 +13,11 @@ endfunction()
 run(${CMAKE_COMMAND} --install "${KINOSTEER_BUILD_DIR}" --prefix "${prefix}")
 set(extra "")
 if(SANITIZE)
-  list(APPEND extra "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
+  # As the sanitizer build of the library itself (top-level CMakeLists.txt): Eigen on the
+  # plain allocator, else a consumer frees with Eigen's handmade aligned free what the library
+  # allocated with malloc (an Eigen matrix returned across the boundary, e.g. CareSolution).
+  list(APPEND extra "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
+       "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
 endif()
 run(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/build"
     "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}"
@@ -76,7 +80,7 @@ endif()
 separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
 set(pc_san "")
 if(SANITIZE)
-  set(pc_san -fsanitize=address,undefined)
+  set(pc_san -fsanitize=address,undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 run(${CMAKE_CXX_COMPILER} ${pc_san} "${CONSUMER_SOURCE_DIR}/steering_only.cpp" ${pc_flags}
     "-Wl,-rpath,${prefix}/${INSTALL_LIBDIR}" -o "${WORK_DIR}/pc_steering")
