@@ -38,6 +38,7 @@
 #include "kinosteer/collision/PlanarProblem.h"
 #include "harness/ProblemBuilder.h"
 #include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/OmplCompat.h"
 #include "kinosteer/ompl/MakeSteeringMotionValidator.h"
 #include "kinosteer/ompl/ReedsSheppStateSpace.h"
 
@@ -219,14 +220,22 @@ namespace kinosteer::dropin
             double c;
             if (const auto *od = dynamic_cast<const OmplDubins *>(&space))
                 c = recheckMotion(
-                    *lot.checker, a, b, scratch, [&](auto x, auto y) { return od->dubins(x, y); },
+                    *lot.checker, a, b, scratch, [&](auto x, auto y) { return compat::omplDubins(*od, x, y); },
                     [&](const auto &p) { return (1.0 + r / rho) * rho * p.length(); },
-                    [&](auto x, const auto &p, double t, ob::State *o) { od->interpolate(x, p, t, o); });
+                    [&](auto x, const auto &p, double t, ob::State *o) {
+                        auto q = p;
+                        bool first = false;  // q is the path from x to b: sample it, do not re-solve
+                        od->interpolate(x, b, t, first, q, o);
+                    });
             else if (const auto *ors = dynamic_cast<const OmplReedsShepp *>(&space))
                 c = recheckMotion(
-                    *lot.checker, a, b, scratch, [&](auto x, auto y) { return ors->reedsShepp(x, y); },
+                    *lot.checker, a, b, scratch, [&](auto x, auto y) { return compat::omplReedsShepp(*ors, x, y); },
                     [&](const auto &p) { return (1.0 + r / rho) * rho * p.length(); },
-                    [&](auto x, const auto &p, double t, ob::State *o) { ors->interpolate(x, p, t, o); });
+                    [&](auto x, const auto &p, double t, ob::State *o) {
+                        auto q = p;
+                        bool first = false;
+                        ors->interpolate(x, b, t, first, q, o);
+                    });
             else if (const auto *d = dynamic_cast<const DubinsStateSpace *>(&space))
                 c = recheckMotion(
                     *lot.checker, a, b, scratch, [&](auto x, auto y) { return d->path(x, y); },

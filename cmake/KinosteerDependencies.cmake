@@ -8,19 +8,25 @@ include(CMakeFindDependencyMacro)
 find_dependency(Eigen3 3.3 CONFIG)
 if(NOT DEFINED KINOSTEER_NEED_OMPL OR KINOSTEER_NEED_OMPL)
   find_dependency(Boost 1.71 COMPONENTS system filesystem serialization)
-  # Debian's OMPL 1.5.2 exports variables, not targets: wrap them in one imported target.
+  # OMPL 2.0 exports the imported target ompl::ompl; Debian's OMPL 1.5.2 exports only
+  # variables (OMPL_LIBRARIES lists files, and optional libraries by bare name, e.g. "ode").
+  # Either way the build links one target, kinosteer::ompl_upstream.
   find_dependency(ompl CONFIG)
   if(NOT TARGET kinosteer::ompl_upstream)
     add_library(kinosteer::ompl_upstream INTERFACE IMPORTED)
-    set(_kinosteer_ompl_libs "")
-    foreach(_lib IN LISTS OMPL_LIBRARIES)
-      # omplConfig.cmake lists optional libraries by bare name (e.g. "ode"); keep real files only.
-      if(EXISTS "${_lib}")
-        list(APPEND _kinosteer_ompl_libs "${_lib}")
-      endif()
-    endforeach()
-    set_target_properties(kinosteer::ompl_upstream PROPERTIES
-      INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
-      INTERFACE_LINK_LIBRARIES "${_kinosteer_ompl_libs}")
+    if(TARGET ompl::ompl)
+      set_target_properties(kinosteer::ompl_upstream PROPERTIES INTERFACE_LINK_LIBRARIES ompl::ompl)
+    else()
+      set(_kinosteer_ompl_libs "")
+      foreach(_lib IN LISTS OMPL_LIBRARIES)
+        if(EXISTS "${_lib}")
+          list(APPEND _kinosteer_ompl_libs "${_lib}")
+        endif()
+      endforeach()
+      set_target_properties(kinosteer::ompl_upstream PROPERTIES
+        INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIRS}"
+        INTERFACE_LINK_LIBRARIES "${_kinosteer_ompl_libs}")
+    endif()
   endif()
+endif()
 endif()

@@ -12,7 +12,7 @@ namespace kinosteer::collision
                                                              ControlTraversalFactory factory,
                                                              std::function<void(ompl::base::State *)> invalidate,
                                                              double margin)
-      : StatePropagator(si)
+      : StatePropagatorBase(si)
       , inner_(std::move(inner))
       , checker_(std::move(checker))
       , factory_(std::move(factory))

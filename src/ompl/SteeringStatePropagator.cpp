@@ -6,8 +6,8 @@
 
 namespace kinosteer
 {
-    bool SteeringStatePropagator::steer(const ompl::base::State *from, const ompl::base::State *to,
-                                        ompl::control::Control *result, double &duration) const
+    bool SteeringStatePropagator::steerFor(const ompl::base::State *from, const ompl::base::State *to,
+                                           ompl::control::Control *result, double &duration) const
     {
         double exact = 0.0;
         if (!steerPiece(from, to, result, exact) || !(exact > 0.0) || !std::isfinite(exact))

@@ -22,6 +22,7 @@
 #include "CarCases.h"
 #include "TestSeed.h"
 #include "WorldFixtures.h"
+#include "kinosteer/ompl/OmplCompat.h"
 #include "kinosteer/collision/CarConnector.h"
 #include "kinosteer/collision/CollisionStateValidityChecker.h"
 #include "kinosteer/collision/ContinuousControlPropagator.h"
@@ -287,7 +288,7 @@ TEST(ControlPropagation, SteeringAlongTheCheapestFreeWord)
         for (int piece = 0; piece < 8 && !reached; ++piece)
         {
             double duration = 0.0;
-            ASSERT_TRUE(prop->steer(cur.get(), to.get(), c, duration)) << "pair " << i << " piece " << piece;
+            ASSERT_TRUE(kinosteer::compat::steer(*prop, cur.get(), to.get(), c, duration)) << "pair " << i << " piece " << piece;
             const double *u = c->as<oc::RealVectorControlSpace::ControlType>()->values;
             const TwistTraversal driven(poseOf(cur.get()), u[0], u[0] * u[1], duration);
             EXPECT_FALSE(test::denseTruth(w, f, driven, false).collides)

@@ -8,6 +8,7 @@
 
 #include "../analysis/MatrixAssert.h"
 #include "TestSeed.h"
+#include "kinosteer/ompl/OmplCompat.h"
 #include "kinosteer/analysis/Riccati.h"
 #include "kinosteer/ompl/DoubleIntegratorPropagator.h"
 #include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
@@ -179,7 +180,7 @@ TEST(DoubleIntegratorPropagator, SteerReturnsWholeStepsThatReduceTheCostToGo)
         sampler->sampleUniform(a);
         sampler->sampleUniform(b);
         double duration = 0.0;
-        ASSERT_TRUE(prop->steer(a, b, c, duration));
+        ASSERT_TRUE(kinosteer::compat::steer(*prop, a, b, c, duration));
         const double steps = duration / 0.05;
         ASSERT_NEAR(steps, std::round(steps), 1e-9) << duration;
         ASSERT_GE(std::round(steps), 1.0);
@@ -218,13 +219,13 @@ TEST(DoubleIntegratorPropagator, SteerReturnsWholeStepsThatReduceTheCostToGo)
         b->as<ob::RealVectorStateSpace::StateType>()->values[2] = 0.0;
         b->as<ob::RealVectorStateSpace::StateType>()->values[3] = 0.0;
         double duration = 0.0;
-        ASSERT_TRUE(prop3->steer(a, b, c, duration));
+        ASSERT_TRUE(kinosteer::compat::steer(*prop3, a, b, c, duration));
         prop3->propagate(a, c, duration, end);
         ASSERT_LT(space->distance(end, b), space->distance(a, b)) << k;
     }
     // Nothing to steer between identical states.
     double d = 0.0;
-    EXPECT_FALSE(prop->steer(a, a, c, d));
+    EXPECT_FALSE(kinosteer::compat::steer(*prop, a, a, c, d));
     si->freeState(a);
     si->freeState(b);
     si->freeState(end);

@@ -20,6 +20,7 @@
 #include <random>
 
 #include "TestSeed.h"
+#include "kinosteer/ompl/OmplCompat.h"
 #include "kinosteer/steering/Angle.h"
 #include "harness/PluginLoader.h"
 
@@ -178,7 +179,7 @@ namespace
                 {
                     sampler->sampleUniform(target);
                     double full = 0.0;
-                    if (prop->steer(st, target, c, full) && full > 0.0)
+                    if (kinosteer::compat::steer(*prop, st, target, c, full) && full > 0.0)
                     {
                         steered = true;
                         d = full * (0.2 + 0.8 * unit(rng));

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "kinosteer/ompl/OmplCompat.h"
 #include "kinosteer/steering/Angle.h"
 #include "kinosteer/steering/CarPath.h"
 #include "kinosteer/steering/Pose2.h"
@@ -187,45 +188,31 @@ namespace kinosteer::test
         return result;
     }
 
+    /// An OMPL reference path (compat::OmplCarPath, radius units) as a CarPath.
+    inline CarPath fromOmplPath(const compat::OmplCarPath &op, double rho)
+    {
+        static constexpr SegmentType kKinds[3] = {SegmentType::Left, SegmentType::Straight, SegmentType::Right};
+        CarPath p;
+        p.radius = rho;
+        for (std::size_t i = 0; i < op.count; ++i)
+            p.segments[p.count++] = CarSegment{kKinds[op.kind[i]], op.length[i] * rho};
+        return p;
+    }
+
     /// OMPL's Dubins path between two poses, as a CarPath (for its length and its end).
     inline CarPath omplDubinsPath(const ompl::base::DubinsStateSpace &space, const Pose2 &a, const Pose2 &b,
                                   double rho)
     {
-        const auto dp = withOmplStates(space, a, b, [&](auto *s1, auto *s2) { return space.dubins(s1, s2); });
-        CarPath p;
-        p.radius = rho;
-        p.count = 3;
-        for (int i = 0; i < 3; ++i)
-        {
-            SegmentType t = SegmentType::Straight;
-            if (dp.type_[i] == ompl::base::DubinsStateSpace::DUBINS_LEFT)
-                t = SegmentType::Left;
-            else if (dp.type_[i] == ompl::base::DubinsStateSpace::DUBINS_RIGHT)
-                t = SegmentType::Right;
-            p.segments[i] = CarSegment{t, dp.length_[i] * rho};
-        }
-        return p;
+        return fromOmplPath(
+            withOmplStates(space, a, b, [&](auto *s1, auto *s2) { return compat::dubinsPath(space, s1, s2); }), rho);
     }
 
     /// OMPL's Reeds–Shepp path between two poses, as a CarPath.
     inline CarPath omplReedsSheppPath(const ompl::base::ReedsSheppStateSpace &space, const Pose2 &a,
                                       const Pose2 &b, double rho)
     {
-        const auto rp = withOmplStates(space, a, b, [&](auto *s1, auto *s2) { return space.reedsShepp(s1, s2); });
-        CarPath p;
-        p.radius = rho;
-        for (int i = 0; i < 5; ++i)
-        {
-            using RS = ompl::base::ReedsSheppStateSpace;
-            if (rp.type_[i] == RS::RS_NOP)
-                break;
-            SegmentType t = SegmentType::Straight;
-            if (rp.type_[i] == RS::RS_LEFT)
-                t = SegmentType::Left;
-            else if (rp.type_[i] == RS::RS_RIGHT)
-                t = SegmentType::Right;
-            p.segments[p.count++] = CarSegment{t, rp.length_[i] * rho};
-        }
-        return p;
+        return fromOmplPath(
+            withOmplStates(space, a, b, [&](auto *s1, auto *s2) { return compat::reedsSheppPath(space, s1, s2); }),
+            rho);
     }
 }  // namespace kinosteer::test

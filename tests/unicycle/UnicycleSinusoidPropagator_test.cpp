@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "TestSeed.h"
+#include "kinosteer/ompl/OmplCompat.h"
 #include "kinosteer/steering/Angle.h"
 #include "kinosteer/ompl/UnicycleControlSpace.h"
 #include "kinosteer/ompl/UnicycleSinusoidPropagator.h"
@@ -174,7 +175,7 @@ TEST(UnicycleSinusoidPropagator, SteeredExtensionEndsAtItsTarget)
         setPose(from.get(), Pose2{p(rng), p(rng), a(rng)});
         setPose(to.get(), Pose2{p(rng), p(rng), a(rng)});
         double duration = 0.0;
-        ASSERT_TRUE(s.propagator->steer(from.get(), to.get(), control, duration));
+        ASSERT_TRUE(kinosteer::compat::steer(*s.propagator, from.get(), to.get(), control, duration));
         const auto steps = std::lround(duration / step);
         ASSERT_NEAR(duration, steps * step, 1e-9 * step);
         const auto *c = control->as<UnicycleControlSpace::ControlType>();
@@ -221,9 +222,9 @@ TEST(UnicycleSinusoidPropagator, SteeredExtensionEndsAtItsTarget)
     std::cout << "[ info     ] worst steered arrival error: " << worst << "\n";
     // Nothing to steer between identical or non-finite states.
     double duration = -1.0;
-    EXPECT_FALSE(s.propagator->steer(from.get(), from.get(), control, duration));
+    EXPECT_FALSE(kinosteer::compat::steer(*s.propagator, from.get(), from.get(), control, duration));
     setPose(to.get(), Pose2{std::nan(""), 0, 0});
-    EXPECT_FALSE(s.propagator->steer(from.get(), to.get(), control, duration));
+    EXPECT_FALSE(kinosteer::compat::steer(*s.propagator, from.get(), to.get(), control, duration));
     s.controls->freeControl(control);
 }
 
@@ -235,7 +236,7 @@ TEST(UnicycleSinusoidPropagator, ShortManeuversAreSlowedToOneStep)
     setPose(to.get(), Pose2{0.01, 0.002, 0.01});
     oc::Control *control = s.controls->allocControl();
     double duration = 0.0;
-    ASSERT_TRUE(s.propagator->steer(from.get(), to.get(), control, duration));
+    ASSERT_TRUE(kinosteer::compat::steer(*s.propagator, from.get(), to.get(), control, duration));
     EXPECT_DOUBLE_EQ(duration, 0.5);
     s.propagator->propagate(from.get(), control, duration, out.get());
     EXPECT_LE(poseError(poseOf(out.get()), poseOf(to.get())), kArrivalTol);

@@ -28,6 +28,7 @@
 #include "kinosteer/collision/CollisionChecker.h"
 #include "kinosteer/collision/ContinuousMotionValidator.h"
 #include "kinosteer/collision/PathTraversal.h"
+#include "kinosteer/ompl/OmplCompat.h"
 
 namespace kinosteer::collision
 {
@@ -36,7 +37,7 @@ namespace kinosteer::collision
     using ControlTraversalFactory = std::function<std::unique_ptr<PathTraversal>(
         const ompl::base::State *state, const ompl::control::Control *control, double duration)>;
 
-    class ContinuousControlPropagator : public ompl::control::StatePropagator
+    class ContinuousControlPropagator : public compat::StatePropagatorBase
     {
     public:
         /// @param si the control space information the planners use.
@@ -56,10 +57,11 @@ namespace kinosteer::collision
                        ompl::base::State *result) const override;
         bool canPropagateBackward() const override { return inner_->canPropagateBackward(); }
         bool canSteer() const override { return inner_->canSteer(); }
-        bool steer(const ompl::base::State *from, const ompl::base::State *to, ompl::control::Control *result,
-                   double &duration) const override
+        /// The inner propagator's steering, unchanged.
+        bool steerFor(const ompl::base::State *from, const ompl::base::State *to, ompl::control::Control *result,
+                      double &duration) const override
         {
-            return inner_->steer(from, to, result, duration);
+            return compat::steer(*inner_, from, to, result, duration);
         }
 
         /// Steps checked, steps that collided, queries made (swept-region and distance

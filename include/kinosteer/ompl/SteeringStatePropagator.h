@@ -10,28 +10,27 @@
 /// asks the system for the exact first piece of its steering path, rounds the step count
 /// up, and lets the system re-time the control so that the rounded duration traces the
 /// same geometric piece (for cars: a lower speed). Systems that cannot re-time exactly
-/// say so and keep OMPL's rounding. OMPL ≥ 2.0 returns the duration instead of taking it
-/// by reference: only this file changes then.
+/// say so and keep OMPL's rounding. OMPL 2.0 returns the duration instead of taking it by
+/// reference; compat::StatePropagatorBase (OmplCompat.h) maps either signature to steerFor().
 
-#include <ompl/control/SpaceInformation.h>
-#include <ompl/control/StatePropagator.h>
+#include "kinosteer/ompl/OmplCompat.h"
 
 namespace kinosteer
 {
-    class SteeringStatePropagator : public ompl::control::StatePropagator
+    class SteeringStatePropagator : public compat::StatePropagatorBase
     {
     public:
-        explicit SteeringStatePropagator(ompl::control::SpaceInformation *si) : StatePropagator(si) {}
-        explicit SteeringStatePropagator(const ompl::control::SpaceInformationPtr &si) : StatePropagator(si) {}
+        explicit SteeringStatePropagator(ompl::control::SpaceInformation *si) : StatePropagatorBase(si) {}
+        explicit SteeringStatePropagator(const ompl::control::SpaceInformationPtr &si) : StatePropagatorBase(si) {}
 
         bool canSteer() const override { return true; }
 
-        /// OMPL 1.5.2's steering hook: the first piece of the exact steering path from
-        /// @p from toward @p to, as one control and a duration that is a whole number of
-        /// propagation steps (≥ 1). Returns false when no piece can be produced (e.g. the
-        /// states coincide or a pose is not finite).
-        bool steer(const ompl::base::State *from, const ompl::base::State *to, ompl::control::Control *result,
-                   double &duration) const override;
+        /// The steering of OMPL's `steer()` (either version's signature): the first piece of
+        /// the exact steering path from @p from toward @p to, as one control and a duration
+        /// that is a whole number of propagation steps (≥ 1). Returns false when no piece
+        /// can be produced (e.g. the states coincide or a pose is not finite).
+        bool steerFor(const ompl::base::State *from, const ompl::base::State *to, ompl::control::Control *result,
+                      double &duration) const override;
 
     protected:
         /// The first piece of the steering path: a control applied for @p duration seconds
