@@ -3,7 +3,7 @@
 # not installed, headers not installed). Tools, tests and benchmarks link it.
 add_library(kinosteer_harness STATIC
   IniConfig.cpp PlannerConfig.cpp Planners.cpp PluginLoader.cpp
-  BenchmarkLog.cpp BenchmarkLogReader.cpp BenchmarkRunner.cpp Report.cpp
+  BenchmarkLog.cpp BenchmarkLogReader.cpp BenchmarkRunner.cpp Report.cpp Svg.cpp
   ProblemBuilder.cpp Variants.cpp RunRecord.cpp RunSupport.cpp RunExecutor.cpp ProcessPool.cpp
   ResultCollector.cpp)
 set_target_properties(kinosteer_harness PROPERTIES POSITION_INDEPENDENT_CODE ON)

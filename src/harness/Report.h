@@ -22,6 +22,15 @@
 namespace kinosteer::harness
 {
     /// Per-planner figures of an experiment.
+    /// One sample time of a convergence curve: the best cost of the runs that have one then.
+    struct CostPoint
+    {
+        double time{0.0};
+        double median{0.0}, q1{0.0}, q3{0.0};  ///< quartiles by svg::quantile() (type 7)
+        std::size_t runs{0};                   ///< runs with a finite best cost at @c time
+    };
+
+    /// Per-planner figures of an experiment.
     struct PlannerSummary
     {
         std::string name;
@@ -30,10 +39,74 @@ namespace kinosteer::harness
         double medianTime{0.0}, medianLength{0.0}, medianGoalDistance{0.0}, bestLength{0.0};
         double medianCusps{0.0};
         std::vector<double> times, lengths, goalDistances;  ///< of the runs that produced a path
+        std::vector<double> solvedLengths;                  ///< of the solved runs
+        /// Time to first solution of each solved run: the first progress sample time with a
+        /// finite best cost when the run has one and it is earlier than "time REAL", else
+        /// "time REAL" (so an upper bound within the progress sampling interval).
+        std::vector<double> firstSolutionTimes;
+        std::vector<double> finalGoalDistances;  ///< of every run (NaN when the run has none)
+        std::vector<double> memory;  ///< "peak memory REAL" (else "memory REAL"), MB, of the runs that have it
+        std::size_t exactArrivals{0};            ///< solved runs with goal distance ≤ kExactArrival
+        /// Sums of "ompl warnings INTEGER" / "ompl errors INTEGER" over runs; -1 when no run has them.
+        long long omplWarnings{-1}, omplErrors{-1};
+        std::vector<CostPoint> convergence;  ///< see convergence()
     };
+
+    /// A solved run arrives exactly when its goal distance is at most this (metres).
+    constexpr double kExactArrival = 1e-9;
 
     /// Computes the summaries of every planner of @p e.
     std::vector<PlannerSummary> summarize(const Experiment &e);
+
+    /// The convergence curve of @p p's progress property @p property (default the best
+    /// cost): at every sample time of any run (ascending, distinct), each run's value is its
+    /// last sample at or before that time (a step function carried forward); the runs whose
+    /// value there is finite give the median and quartiles. Times where no run has a finite
+    /// value are left out; empty when the planner has no such progress property.
+    std::vector<CostPoint> convergence(const PlannerRecord &p, const std::string &property = "best cost REAL");
+
+    /// The algorithm of a planner name: "control_RRT[sampled]" → "RRT" (the part between the
+    /// first '_' and the '['; the whole name when it has neither).
+    std::string algorithmOf(const std::string &plannerName);
+
+    /// The median of @p solved's values over @p runs runs, the runs not in @p solved counted
+    /// as +inf (never solved): +inf when half or more of the runs did not solve, NaN for 0 runs.
+    double censoredMedian(std::vector<double> solved, std::size_t runs);
+
+    /// An analytical planner beside the sampled planner of the same algorithm.
+    struct TwinRatio
+    {
+        std::string sampled, analytical;
+        /// Analytical / sampled censored median time to first solution. When the sampled
+        /// planner did not solve half its runs its median exceeds the time limit: then the
+        /// ratio is analytical / time limit, an upper bound (@c timeIsUpperBound).
+        double timeRatio{0.0};
+        bool timeIsUpperBound{false};
+        double lengthRatio{0.0};  ///< analytical / sampled median solved length; NaN without both
+    };
+
+    /// Each sampled planner of @p sums paired with each analytical one of the same algorithm,
+    /// in the order of @p sums.
+    std::vector<TwinRatio> twinRatios(const std::vector<PlannerSummary> &sums, double timeLimit);
+
+    /// True when the interquartile ranges of @p a and @p b (their finite values) are
+    /// disjoint: a difference beyond the run-to-run spread. False when either has no value.
+    bool differsBeyondSpread(const std::vector<double> &a, const std::vector<double> &b);
+
+    /// The machine an experiment ran on, from its CPU information block (`lscpu` or
+    /// /proc/cpuinfo text), else its "cpu model STRING" / "cpu cores INTEGER" properties.
+    struct MachineInfo
+    {
+        std::string cpuModel;  ///< "" when unknown
+        unsigned cores{0};     ///< 0 when unknown
+    };
+
+    /// See MachineInfo.
+    MachineInfo machineOf(const Experiment &e);
+
+    /// The config text a run was made from: the indented lines after "config text:" in the
+    /// experiment's setup block (kinosteer_benchmark writes them there); "" when absent.
+    std::string configTextOf(const Experiment &e);
 
     /// What the drawing sidecar of a log holds: the world, start and goal, the best solved
     /// path of each planner, and the warnings of the run (which the log keeps only in part).

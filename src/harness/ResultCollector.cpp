@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <fstream>
 #include <optional>
 #include <sstream>
 
@@ -68,6 +69,13 @@ namespace kinosteer::harness
               << "\ngoal " << toString(pb_.goal) << " tolerance " << pb_.goalTolerance << "\n";
         for (const auto &w : result_.warnings)
             setup << "warning: " << w << "\n";
+        // The config text, indented (a line "|>>>" would end the block): the report shows it.
+        if (std::ifstream config{pb_.configPath})
+        {
+            setup << "config text:\n";
+            for (std::string line; std::getline(config, line);)
+                setup << "  " << line << "\n";
+        }
         e.setup = setup.str();
         e.planners.resize(variants_.size());
         for (std::size_t v = 0; v < variants_.size(); ++v)

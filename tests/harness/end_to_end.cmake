@@ -60,3 +60,20 @@ execute_process(COMMAND "${CHROMIUM}" --headless --no-sandbox --disable-gpu --di
 if(NOT rc EQUAL 0 OR NOT dom MATCHES "<svg" OR NOT dom MATCHES "geometric_RRT\\[analytical\\]" OR NOT dom MATCHES "<polyline")
   message(FATAL_ERROR "the report did not render (rc ${rc}):\n${dom}\n${chromium_err}")
 endif()
+# Every chart section rendered, with tick labels; the machine and the config text are shown.
+foreach(id headline accuracy twins convergence solved-by-time planners box-time box-length box-goal-distance
+        machine config)
+  if(NOT dom MATCHES "id=\"${id}\"")
+    message(FATAL_ERROR "the rendered report lacks the element id=\"${id}\":\n${dom}")
+  endif()
+endforeach()
+if(NOT dom MATCHES "<svg[^>]*id=\"convergence\"[^>]*>.*text-anchor=\"middle\">0\\.1</text>"
+   OR NOT dom MATCHES "<pre>[^<]*\\[problem\\][^<]*system = dubins" OR NOT dom MATCHES "(log scale)")
+  message(FATAL_ERROR "the rendered report lacks log-time tick labels or the config text:\n${dom}")
+endif()
+string(JSON cores GET "${summary}" machine cores)
+string(JSON accuracy LENGTH "${summary}" planners 0 goal_accuracy)
+string(JSON twins LENGTH "${summary}" twins)
+if(cores LESS 1 OR accuracy LESS 1 OR twins LESS 1)
+  message(FATAL_ERROR "summary.json lacks the machine, accuracy or twin figures:\n${summary}")
+endif()

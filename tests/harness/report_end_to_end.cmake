@@ -82,6 +82,11 @@ string(JSON rate GET "${single}" planners 0 success_rate)
 string(JSON name GET "${single}" planners 0 name)
 jq("${s}" ".comparison[] | select(.name == \"${name}\") | .logs[0].success_rate" "${rate}")
 jq("${s}" ".logs[0].planners[0].success_rate" "${rate}")
+# Ratios to the first log: 1 for the first log itself, a number or null (no solved run) for the second.
+jq("${s}" "[.comparison[] | .logs[0] | select(. != null and .median_time != null) | .time_ratio] | unique | join(\",\")" "1")
+jq("${s}" "[.comparison[] | .logs[1] | select(. != null) | has(\"time_ratio\") and has(\"time_beyond_spread\")] | all" "true")
+# The config text travels in the log: the rebuilt and compared reports carry it.
+jq("${s}" ".logs[1].config_text | test(\"\\\\[problem\\\\]\")" "true")
 
 # The comparison renders in headless Chromium, with both column groups and both worlds.
 find_program(CHROMIUM chromium)
@@ -92,7 +97,8 @@ execute_process(COMMAND "${CHROMIUM}" --headless --no-sandbox --disable-gpu --di
   --disable-background-networking --disable-component-update --disable-sync --user-data-dir=${WORK}/chromium
   --dump-dom "file://${WORK}/cmp/report.html" OUTPUT_VARIABLE dom ERROR_VARIABLE chromium_err RESULT_VARIABLE rc TIMEOUT 120)
 if(NOT rc EQUAL 0 OR NOT dom MATCHES "<svg" OR NOT dom MATCHES "colspan=\"4\">a/tiny</th>"
-   OR NOT dom MATCHES "colspan=\"4\">b/tiny</th>" OR NOT dom MATCHES "geometric_RRT\\[analytical\\]"
-   OR NOT dom MATCHES "<polyline")
+   OR NOT dom MATCHES "colspan=\"6\">b/tiny</th>" OR NOT dom MATCHES "geometric_RRT\\[analytical\\]"
+   OR NOT dom MATCHES "<polyline" OR NOT dom MATCHES "<th>time ×</th><th>length ×</th>"
+   OR NOT dom MATCHES "id=\"comparison\"" OR NOT dom MATCHES "id=\"box-time\"" OR NOT dom MATCHES "Config text of a/tiny")
   message(FATAL_ERROR "the comparison did not render (rc ${rc}):\n${dom}\n${chromium_err}")
 endif()
