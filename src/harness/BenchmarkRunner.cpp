@@ -4,8 +4,15 @@
 
 #include "harness/BenchmarkRunner.h"
 
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <system_error>
 
@@ -55,9 +62,10 @@ namespace kinosteer::harness
         std::string runInChild(const Problem &pb, const PreparedVariant &pv, unsigned long seed)
         {
             RunRecord failed;
+            std::unique_ptr<RunExecutor> executor;
             try
             {
-                auto executor = std::make_unique<RunExecutor>(pb, pv, seed);
+                executor = std::make_unique<RunExecutor>(pb, pv, seed);
                 std::string bytes = serialize(executor->run());
                 // The result is out: leave without tearing the planner's data structures down
                 // (freeing a large tree would only add to the measured overhead).
@@ -80,21 +88,29 @@ namespace kinosteer::harness
             {
                 failed.error = "unknown exception";
             }
+            if (executor)
+                executor->takeConsole(failed);  // what OMPL said before it threw
+            executor.release();
             return serialize(failed);
         }
 
-        void reportProgress(const BenchmarkOptions &opt, std::size_t finished, std::size_t total,
-                            const std::string &label, unsigned int run)
+        /// The terminal's width (stderr), 80 if unknown.
+        std::size_t terminalWidth()
+        {
+            struct winsize ws;
+            if (ioctl(STDERR_FILENO, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 10)
+                return ws.ws_col;
+            return 80;
+        }
+
+        /// Progress on stderr: the updating line on a terminal (at starts and ends), else a
+        /// plain line per finished run; nothing when quiet.
+        void reportProgress(const BenchmarkOptions &opt, const ProgressState &state)
         {
             if (opt.progress)
-            {
-                const int width = 40;
-                const int filled = static_cast<int>(width * finished / std::max<std::size_t>(1, total));
-                std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] " << finished
-                          << "/" << total << std::flush;
-            }
-            else if (!opt.quiet)
-                std::cerr << "run " << finished << "/" << total << " " << label << " #" << run << "\n";
+                std::cerr << progressTerminalLine(state, terminalWidth()) << std::flush;
+            else if (!opt.quiet && !state.finished.empty())
+                std::cerr << progressLine(state) << "\n";
         }
 
         /// This shard's jobs: the runs i with i % count == index, in variant, run order.
@@ -109,6 +125,54 @@ namespace kinosteer::harness
             return jobs;
         }
     }  // namespace
+
+    std::string formatDuration(double seconds)
+    {
+        if (!(seconds >= 0.0))
+            return "?";
+        const auto s = static_cast<long long>(std::llround(std::min(seconds, 1e12)));
+        char buf[64];
+        if (s < 60)
+            std::snprintf(buf, sizeof buf, "%lld s", s);
+        else if (s < 3600)
+            std::snprintf(buf, sizeof buf, "%lldm%02llds", s / 60, s % 60);
+        else
+            std::snprintf(buf, sizeof buf, "%lldh%02lldm", s / 3600, (s % 3600) / 60);
+        return buf;
+    }
+
+    double remainingSeconds(const ProgressState &st)
+    {
+        if (st.done >= st.total)
+            return 0.0;
+        if (st.done == 0 || !(st.meanRunTime >= 0.0))
+            return -1.0;
+        const std::size_t left = st.total - st.done;
+        const std::size_t parallel = std::max<std::size_t>(1, std::min<std::size_t>(st.jobs, left));
+        return static_cast<double>(left) * st.meanRunTime / static_cast<double>(parallel);
+    }
+
+    std::string progressLine(const ProgressState &st)
+    {
+        return "run " + std::to_string(st.done) + "/" + std::to_string(st.total) + " " + st.finished + ", elapsed " +
+               formatDuration(st.elapsed) + ", ETA " + formatDuration(remainingSeconds(st));
+    }
+
+    std::string progressTerminalLine(const ProgressState &st, std::size_t width)
+    {
+        std::string line = "[" + std::to_string(st.done) + "/" + std::to_string(st.total) + "] elapsed " +
+                           formatDuration(st.elapsed) + ", ETA " + formatDuration(remainingSeconds(st));
+        if (!st.running.empty())
+        {
+            line += ", running ";
+            for (std::size_t i = 0; i < st.running.size(); ++i)
+                line += (i > 0 ? ", " : "") + st.running[i];
+        }
+        const std::size_t room = width > 1 ? width - 1 : 0;
+        if (line.size() > room)
+            line = line.substr(0, room >= 3 ? room - 3 : 0) + (room >= 3 ? "..." : "");
+        return "\r" + line + "\033[K";
+    }
 
     BenchmarkResult runBenchmark(const IniConfig &cfg, const BenchmarkOptions &opt)
     {
@@ -130,16 +194,44 @@ namespace kinosteer::harness
         ProcessLimits limits;
         limits.jobs = opt.jobs;
         limits.killAfterSeconds = 2.0 * pb.timeLimit + 30.0;  // far past the time limit
-        limits.memoryMB = kEnforceMemoryLimit ? pb.memLimit : 0.0;
-        std::size_t finished = 0;
+        // mem_limit is enforced as OMPL's Benchmark does, in the run (solve() stops once the
+        // resident memory is mem_limit above the run's start); the parent kills a child whose
+        // resident memory grows far past that (2 × mem_limit + 64 MB above the parent's own),
+        // e.g. outside solve(). No address-space limit (thread stacks and arenas count there).
+        if (kEnforceMemoryLimit && pb.memLimit > 0)
+            limits.residentMB = residentMB() + 2.0 * pb.memLimit + 64.0;
+        ProgressState progress;
+        progress.total = jobs.size();
+        progress.jobs = std::max(1u, opt.jobs);
+        std::map<std::size_t, std::string> inFlight;
+        auto nameOf = [&](std::size_t i) {
+            return variants[jobs[i].variant].variant.label + " #" + std::to_string(jobs[i].run);
+        };
+        double wallSum = 0.0;
         const auto t0 = std::chrono::steady_clock::now();
+        auto report = [&](std::string finishedName) {
+            progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            progress.meanRunTime = progress.done > 0 ? wallSum / static_cast<double>(progress.done) : 0.0;
+            progress.running.clear();
+            for (const auto &[i, name] : inFlight)
+                progress.running.push_back(name);
+            progress.finished = std::move(finishedName);
+            reportProgress(opt, progress);
+        };
         runInChildren(
             jobs.size(), limits,
             [&](std::size_t i) { return runInChild(pb, variants[jobs[i].variant], seedOf(jobs[i])); },
             [&](ChildOutcome o) {
                 const Job &job = jobs[o.task];
                 collector.addOutcome(job.variant, job.run, o);
-                reportProgress(opt, ++finished, jobs.size(), variants[job.variant].variant.label, job.run);
+                inFlight.erase(o.task);
+                wallSum += o.wallTime;
+                ++progress.done;
+                report(nameOf(o.task));
+            },
+            [&](std::size_t i) {
+                inFlight[i] = nameOf(i);
+                report("");
             });
         if (opt.progress)
             std::cerr << "\n";

@@ -22,10 +22,11 @@
 
 namespace kinosteer::harness
 {
-    /// mem_limit is an address-space limit (RLIMIT_AS) on each run's process. Under
-    /// AddressSanitizer the process reserves terabytes of address space for its shadow
-    /// memory, so any such limit would fail every allocation: sanitizer builds do not
-    /// enforce mem_limit (and say so).
+    /// mem_limit is a limit on each run's resident memory, as OMPL's Benchmark applies it:
+    /// solve() stops once the run's process is mem_limit MB above its resident memory at the
+    /// run's start (and the parent kills a child far past it). Under AddressSanitizer the
+    /// shadow memory and the quarantine of freed blocks stay resident, so resident memory no
+    /// longer measures the planner: sanitizer builds do not enforce mem_limit (and say so).
 #if defined(__SANITIZE_ADDRESS__)
     inline constexpr bool kEnforceMemoryLimit = false;
 #else

@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <system_error>
@@ -50,10 +51,10 @@ namespace kinosteer::harness
         /// The child's side: limits, the task, its bytes down the pipe, _exit.
         [[noreturn]] void childMain(int fd, std::size_t index, const ProcessLimits &limits, const ChildTask &task)
         {
-            if (limits.memoryMB > 0)
+            if (limits.addressSpaceMB > 0)
             {
                 struct rlimit rl;
-                rl.rlim_cur = rl.rlim_max = static_cast<rlim_t>(limits.memoryMB * 1024.0 * 1024.0);
+                rl.rlim_cur = rl.rlim_max = static_cast<rlim_t>(limits.addressSpaceMB * 1024.0 * 1024.0);
                 setrlimit(RLIMIT_AS, &rl);
             }
             int code = 3;
@@ -92,17 +93,41 @@ namespace kinosteer::harness
             return Child{pid, fds[0], index, std::string(), Clock::now()};
         }
 
-        ChildOutcome reap(Child &c, bool killed)
+        /// Resident memory of process @p pid, MB (/proc/PID/statm); 0 if it cannot be read.
+        double residentOf(pid_t pid)
+        {
+            char path[64];
+            std::snprintf(path, sizeof path, "/proc/%d/statm", static_cast<int>(pid));
+            std::FILE *f = std::fopen(path, "r");
+            if (!f)
+                return 0.0;
+            long size = 0, resident = 0;
+            const int n = std::fscanf(f, "%ld %ld", &size, &resident);
+            std::fclose(f);
+            if (n != 2)
+                return 0.0;
+            static const double pageMB = static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+            return static_cast<double>(resident) * pageMB;
+        }
+
+        ChildOutcome reap(Child &c, bool killed, double residentAtKill)
         {
             close(c.fd);
             int status = 0;
-            while (waitpid(c.pid, &status, 0) < 0 && errno == EINTR)
+            struct rusage ru;
+            std::memset(&ru, 0, sizeof ru);
+            while (wait4(c.pid, &status, 0, &ru) < 0 && errno == EINTR)
             {
             }
             ChildOutcome o;
             o.task = c.task;
             o.bytes = std::move(c.bytes);
             o.killed = killed;
+            o.memoryKilled = residentAtKill > 0.0;
+            o.residentAtKill = residentAtKill;
+            o.peakResidentMB = static_cast<double>(ru.ru_maxrss) / 1024.0;  // kB on Linux
+            o.cpuTime = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                        1e-6 * static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
             o.exited = WIFEXITED(status);
             o.exitCode = o.exited ? WEXITSTATUS(status) : 0;
             o.signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
@@ -111,16 +136,30 @@ namespace kinosteer::harness
         }
     }  // namespace
 
+    namespace
+    {
+        /// One decimal: "812.4".
+        std::string formatMB(double mb)
+        {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%.1f", mb);
+            return buf;
+        }
+    }  // namespace
+
     std::string ChildOutcome::describe() const
     {
         if (killed)
             return "was killed after its time limit";
+        if (memoryKilled)
+            return "was killed at " + formatMB(residentAtKill) + " MB resident";
         if (signal != 0)
             return std::string("died of signal ") + strsignal(signal);
         return "exited with code " + std::to_string(exitCode);
     }
 
-    void runInChildren(std::size_t count, const ProcessLimits &limits, const ChildTask &task, const ChildDone &done)
+    void runInChildren(std::size_t count, const ProcessLimits &limits, const ChildTask &task, const ChildDone &done,
+                       const ChildStarted &started)
     {
         std::vector<Child> running;
         std::size_t next = 0;
@@ -128,7 +167,11 @@ namespace kinosteer::harness
         while (next < count || !running.empty())
         {
             while (next < count && running.size() < jobs)
+            {
                 running.push_back(spawn(next++, limits, task));
+                if (started)
+                    started(next - 1);
+            }
             // Wait for output from any child at once (a child that finishes is reaped at
             // once, whichever it is); stop children past their time.
             std::vector<pollfd> fds(running.size());
@@ -136,6 +179,7 @@ namespace kinosteer::harness
                 fds[i] = pollfd{running[i].fd, POLLIN, 0};
             poll(fds.data(), fds.size(), 20);
             std::vector<bool> closed(running.size(), false), killed(running.size(), false);
+            std::vector<double> residentAtKill(running.size(), 0.0);
             for (std::size_t i = 0; i < running.size(); ++i)
             {
                 Child &c = running[i];
@@ -154,11 +198,21 @@ namespace kinosteer::harness
                     kill(c.pid, SIGKILL);
                     closed[i] = killed[i] = true;
                 }
+                if (!closed[i] && limits.residentMB > 0)
+                {
+                    const double rss = residentOf(c.pid);
+                    if (rss > limits.residentMB)
+                    {
+                        kill(c.pid, SIGKILL);
+                        closed[i] = true;
+                        residentAtKill[i] = rss;
+                    }
+                }
             }
             for (std::size_t i = running.size(); i-- > 0;)
                 if (closed[i])
                 {
-                    ChildOutcome o = reap(running[i], killed[i]);
+                    ChildOutcome o = reap(running[i], killed[i], residentAtKill[i]);
                     running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
                     done(std::move(o));
                 }

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 /// @file ProcessPool.h
-/// Runs tasks each in its own forked child process, a few at once: the child's address
-/// space is limited (RLIMIT_AS), a child far past its time is killed, a child's bytes come
-/// back through a pipe, and a crash (a signal, an exit code) is reported, not fatal. It
-/// knows nothing of what the tasks do.
+/// Runs tasks each in its own forked child process, a few at once: a child whose resident
+/// memory (RSS, polled from /proc/PID/statm every 20 ms) grows past a limit is killed, a
+/// child far past its time is killed, a child's bytes come back through a pipe, a crash (a
+/// signal, an exit code) is reported, not fatal, and each child's peak resident memory and
+/// CPU time come from wait4. An address-space limit (RLIMIT_AS) is an option, off unless
+/// asked for. It knows nothing of what the tasks do.
 
 #include <cstddef>
 #include <functional>
@@ -17,7 +19,14 @@ namespace kinosteer::harness
     {
         unsigned int jobs{1};          ///< children at once (0 counts as 1)
         double killAfterSeconds{0.0};  ///< a child running longer is killed (SIGKILL); ≤ 0: never
-        double memoryMB{0.0};          ///< address-space limit of each child, MB; ≤ 0: none
+        /// Resident memory (RSS) of each child, MB: a child found above it is killed
+        /// (SIGKILL); ≤ 0: none. The parent polls it every 20 ms, so a child that allocates
+        /// faster can overshoot it by what it allocates in 20 ms.
+        double residentMB{0.0};
+        /// Address-space limit (RLIMIT_AS) of each child, MB; ≤ 0: none (the default).
+        /// Thread stacks and malloc arenas count, so it is only a backstop; an allocation
+        /// past it throws std::bad_alloc in the child.
+        double addressSpaceMB{0.0};
     };
 
     /// How a child ended.
@@ -26,13 +35,18 @@ namespace kinosteer::harness
         std::size_t task{0};   ///< the task's index
         std::string bytes;     ///< everything the child wrote (its result if it completed)
         bool killed{false};    ///< killed for running past killAfterSeconds
+        bool memoryKilled{false};  ///< killed for resident memory past residentMB
+        double residentAtKill{0.0};  ///< the resident memory that got it killed, MB (memoryKilled)
+        double peakResidentMB{0.0};  ///< the child's peak resident memory (wait4 ru_maxrss), MB
+        double cpuTime{0.0};   ///< the child's user + system CPU time (wait4), seconds
         bool exited{false};    ///< exited normally (WIFEXITED)
         int exitCode{0};       ///< its exit code, if it exited
         int signal{0};         ///< the signal that ended it, if one did (WIFSIGNALED)
         double wallTime{0.0};  ///< fork to end, seconds
         /// A child that exited with code 0: it finished its task.
-        bool finished() const { return exited && exitCode == 0 && !killed; }
-        /// "died of signal Segmentation fault", "exited with code 3", "killed after its time limit".
+        bool finished() const { return exited && exitCode == 0 && !killed && !memoryKilled; }
+        /// "died of signal Segmentation fault", "exited with code 3", "was killed after its
+        /// time limit", "was killed at 812.4 MB resident".
         std::string describe() const;
     };
 
@@ -44,7 +58,12 @@ namespace kinosteer::harness
     /// Called in the parent as each child ends, in the order they end.
     using ChildDone = std::function<void(ChildOutcome)>;
 
-    /// Runs tasks 0 … @p count − 1, at most limits.jobs at once, each in a fresh child.
+    /// Called in the parent as each child starts, with its task's index.
+    using ChildStarted = std::function<void(std::size_t task)>;
+
+    /// Runs tasks 0 … @p count − 1 (started in that order), at most limits.jobs at once, each
+    /// in a fresh child; @p started (if set) is told of each start.
     /// @throws std::system_error if a pipe or fork fails.
-    void runInChildren(std::size_t count, const ProcessLimits &limits, const ChildTask &task, const ChildDone &done);
+    void runInChildren(std::size_t count, const ProcessLimits &limits, const ChildTask &task, const ChildDone &done,
+                       const ChildStarted &started = {});
 }  // namespace kinosteer::harness

@@ -88,10 +88,13 @@ namespace kinosteer::harness
     namespace
     {
         /// Why a child's outcome is no completed run ("" when it is one; then @p record holds it).
-        std::string failureOf(const ChildOutcome &o, RunRecord &record)
+        std::string failureOf(const ChildOutcome &o, RunRecord &record, double memLimit)
         {
             if (o.killed)
                 return " exceeded its time limit and was stopped";
+            if (o.memoryKilled)
+                return " was killed: resident memory " + fmt(std::round(o.residentAtKill * 10.0) / 10.0) +
+                       " MB, far past mem_limit = " + fmt(memLimit) + " MB";
             if (o.bytes.empty())
                 return o.signal != 0 ? " " + o.describe() : " failed (memory limit?)";
             try
@@ -112,7 +115,10 @@ namespace kinosteer::harness
     void ResultCollector::addOutcome(std::size_t variant, unsigned int run, const ChildOutcome &o)
     {
         RunRecord record;
-        const std::string failure = failureOf(o, record);
+        const std::string failure = failureOf(o, record, pb_.memLimit);
+        // The run's process as wait4 measured it: peak resident memory (MB) and CPU time.
+        record.props["peak memory REAL"] = fmt(o.peakResidentMB);
+        record.props["cpu time REAL"] = fmt(o.cpuTime);
         if (failure.empty())
             addRun(variant, run, std::move(record), o.wallTime);
         else
@@ -126,6 +132,12 @@ namespace kinosteer::harness
         result_.plannerDataTime += r.plannerDataTime;
         r.props["seed INTEGER"] = std::to_string(runSeed(pb_.seed, variants_[variant].variant.label, run));
         r.props["crashed BOOLEAN"] = "0";
+        if (r.memoryExceeded)
+            result_.warnings.push_back(variants_[variant].variant.label + " run " + std::to_string(run) +
+                                       " was stopped at mem_limit = " + fmt(pb_.memLimit) + " MB (resident " +
+                                       fmt(std::round(r.residentAtStop * 10.0) / 10.0) + " MB, from " +
+                                       fmt(std::round(r.residentAtStart * 10.0) / 10.0) + " MB at its start)");
+        countMessages(r);
         records_[variant].emplace_back(run, std::move(r));
     }
 
@@ -139,8 +151,17 @@ namespace kinosteer::harness
         r.props["solved BOOLEAN"] = "0";
         r.props["time REAL"] = fmt(pb_.timeLimit);
         r.props["crashed BOOLEAN"] = "1";
+        countMessages(r);
         result_.warnings.push_back(label + " run " + std::to_string(run) + why);
         records_[variant].emplace_back(run, std::move(r));
+    }
+
+    void ResultCollector::countMessages(RunRecord &r) const
+    {
+        if (pb_.memLimit > 0 && kEnforceMemoryLimit)
+            r.props["memory exceeded BOOLEAN"] = r.memoryExceeded ? "1" : "0";
+        r.props["ompl warnings INTEGER"] = std::to_string(r.warnings);
+        r.props["ompl errors INTEGER"] = std::to_string(r.errors);
     }
 
     void ResultCollector::finish(double totalTime)
@@ -205,6 +226,8 @@ namespace kinosteer::harness
                     bestSaved = SavedPath{best.planner, run, r.savedPath};
                 }
             }
+            if (!r.console.empty() || r.consoleDropped > 0)
+                result_.console.push_back({best.planner, run, std::move(r.console), r.consoleDropped});
             rec.runs.push_back(std::move(r.props));
             rec.progress.push_back(std::move(r.progress));
         }

@@ -30,11 +30,17 @@ namespace kinosteer::harness
 
         /// The outcome of a child that ran @p run of @p variant: its record if the child sent
         /// a complete, well-formed one of a completed run; else a crash with the reason (killed
-        /// past its time, a signal, the run's own error, or a truncated or corrupt message,
-        /// which is never half-read).
+        /// past its time or far past mem_limit, a signal, the run's own error, or a truncated
+        /// or corrupt message, which is never half-read). Either way the run's "peak memory
+        /// REAL" (the child's peak resident memory, MB) and "cpu time REAL" (its user + system
+        /// time, s) from wait4.
         void addOutcome(std::size_t variant, unsigned int run, const ChildOutcome &outcome);
 
-        /// A completed run (record.ok) of @p variant; @p wallTime: process start to result.
+        /// A completed run (record.ok) of @p variant; @p wallTime: process start to result. A
+        /// run that solve() stopped at mem_limit (record.memoryExceeded) keeps the planner's
+        /// status, as in OMPL's Benchmark, and is named in the warnings. Every run gets "ompl
+        /// warnings INTEGER" and "ompl errors INTEGER" (and, under a mem_limit, "memory
+        /// exceeded BOOLEAN"); its console messages go to BenchmarkResult::console.
         void addRun(std::size_t variant, unsigned int run, RunRecord record, double wallTime);
 
         /// A run that crashed, was killed, or failed (@p why, in the warnings after its label
@@ -48,6 +54,8 @@ namespace kinosteer::harness
 
     private:
         void collectPlanner(std::size_t variant);
+        /// The console counts (and the mem_limit flag) as run properties.
+        void countMessages(RunRecord &record) const;
 
         const Problem &pb_;
         const std::vector<PreparedVariant> &variants_;

@@ -101,8 +101,14 @@ namespace kinosteer::harness
 
     RunRecord RunExecutor::run()
     {
+        // The parent constructed every planner once to check its parameters, which started
+        // OMPL's seed generator: OMPL's "Random number generation already started" error is
+        // certain here and harmless (every RNG of the run is made after this reseed), so it is
+        // silenced, not captured.
         ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
         ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed_));
+        const ScopedConsoleCapture capture(console_);
+        record_.residentAtStart = residentMB();
         // KINOSTEER_HARNESS_PROFILE=1 prints where a run's time goes (setup, solve, measuring).
         const bool profile = std::getenv("KINOSTEER_HARNESS_PROFILE") != nullptr;
         const auto tStart = std::chrono::steady_clock::now();
@@ -115,6 +121,7 @@ namespace kinosteer::harness
         recordGraph();
         recordSolution();
         record_.ok = true;
+        console_.moveInto(record_);
         if (profile)
             std::cerr << "profile " << pv_.variant.label << ": setup " << setupTime << " s, solve "
                       << record_.solveTime << " s, planner data " << record_.plannerDataTime << " s, path + report "
@@ -268,15 +275,34 @@ namespace kinosteer::harness
     /// takes them.
     void RunExecutor::solve()
     {
-        const double memoryBefore = residentMB();
         const auto t0 = std::chrono::steady_clock::now();
         ob::PlannerStatus status;
         {
+            // OMPL's Benchmark: solve() ends at the time limit, or once the process's resident
+            // memory reaches its start + mem_limit (getProcessMemoryUsage, checked every 0.1 s).
+            ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(pb_.timeLimit);
+            auto stoppedAt = std::make_shared<std::atomic<double>>(0.0);
+            if (pb_.memLimit > 0 && kEnforceMemoryLimit)
+            {
+                const double limit = record_.residentAtStart + pb_.memLimit;
+                ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition(
+                                                                 [limit, stoppedAt] {
+                                                                     const double rss = residentMB();
+                                                                     if (rss < limit)
+                                                                         return false;
+                                                                     *stoppedAt = rss;
+                                                                     return true;
+                                                                 },
+                                                                 0.1));
+            }
             PeriodicSampler sampler([&] { record_.progress.push_back(sampleProgress(since(t0))); });
-            status = planner_->solve(ob::timedPlannerTerminationCondition(pb_.timeLimit));
+            status = planner_->solve(ptc);
             record_.solveTime = since(t0);
+            record_.residentAtStop = stoppedAt->load();
+            record_.memoryExceeded = record_.residentAtStop > 0.0;
         }
-        const double memoryUsed = std::max(0.0, peakResidentMB() - memoryBefore);
+        // OMPL's "memory REAL": the process's resident memory after solve(), MB (not a delta).
+        const double memoryUsed = residentMB();
         record_.progress.push_back(sampleProgress(record_.solveTime));
         record_.solved = pdef_->hasExactSolution();
         auto &p = record_.props;

@@ -3,7 +3,8 @@
 /// @file RunExecutor.h
 /// One benchmark run, in the calling process: the space information (continuous or
 /// discrete motion checks), the planner with its parameters and context, solve() under the
-/// time limit with its progress properties sampled every 0.1 s, then the solution measured
+/// time limit (and [benchmark] mem_limit on resident memory, as OMPL's Benchmark applies it)
+/// with its progress properties sampled every 0.1 s, then the solution measured
 /// (OMPL's Benchmark properties, densified workspace poses, simplification) into a RunRecord.
 /// The process pool runs it in a child process; tests run it directly.
 
@@ -16,6 +17,7 @@
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "harness/ConsoleSidecar.h"
 #include "harness/RunRecord.h"
 #include "harness/Variants.h"
 
@@ -41,11 +43,17 @@ namespace kinosteer::harness
         RunExecutor(const RunExecutor &) = delete;
         RunExecutor &operator=(const RunExecutor &) = delete;
 
-        /// Sets up, solves and measures (once per executor). Silences OMPL's console and seeds
-        /// OMPL's RNG with the run's seed.
+        /// Sets up, solves and measures (once per executor). Keeps OMPL's console messages
+        /// (level LOG_INFO and up) in the record instead of printing them, and seeds OMPL's
+        /// RNG with the run's seed. solve() stops at the time limit or, with mem_limit > 0,
+        /// once this process's resident memory is mem_limit MB above its start (checked
+        /// every 0.1 s, as OMPL's Benchmark does; record.memoryExceeded then).
         /// @return the record (ok = true)
-        /// @throws what the planner or the space setup throws (std::bad_alloc under a memory limit).
+        /// @throws what the planner or the space setup throws (std::bad_alloc when memory runs out).
         RunRecord run();
+
+        /// The console messages kept so far into @p record (for a run that threw).
+        void takeConsole(RunRecord &record) { console_.moveInto(record); }
 
     private:
         void setupSpace();
@@ -82,5 +90,6 @@ namespace kinosteer::harness
         ompl::base::PlannerPtr planner_;
         ompl::base::PathPtr costedPath_;  ///< the path bestCost() measured last
         double costedValue_{0.0};
+        ConsoleCapture console_;
     };
 }  // namespace kinosteer::harness

@@ -10,7 +10,7 @@ namespace kinosteer::harness
     namespace
     {
         constexpr char kMagic[4] = {'K', 'S', 'R', 'R'};
-        constexpr std::uint32_t kVersion = 1;
+        constexpr std::uint32_t kVersion = 2;
         /// Magic, version and payload length before the payload; the checksum after it.
         constexpr std::size_t kHeaderBytes = 4 + 4 + 8, kTrailerBytes = 8;
 
@@ -123,9 +123,17 @@ namespace kinosteer::harness
         w.map(r.params);
         w.string(r.savedPath);
         w.string(r.error);
-        for (double d : {r.solveTime, r.plannerDataTime, r.pathLength, r.cost})
+        w.count(r.console.size());
+        for (const auto &m : r.console)
+        {
+            w.raw(static_cast<std::int32_t>(m.level));
+            w.string(m.text);
+        }
+        for (std::uint64_t n : {r.consoleDropped, r.warnings, r.errors})
+            w.raw(n);
+        for (double d : {r.solveTime, r.plannerDataTime, r.pathLength, r.cost, r.residentAtStop, r.residentAtStart})
             w.raw(d);
-        w.raw(static_cast<std::uint8_t>((r.solved ? 1 : 0) | (r.ok ? 2 : 0)));
+        w.raw(static_cast<std::uint8_t>((r.solved ? 1 : 0) | (r.ok ? 2 : 0) | (r.memoryExceeded ? 4 : 0)));
 
         Writer frame;
         frame.out.append(kMagic, sizeof kMagic);
@@ -174,13 +182,22 @@ namespace kinosteer::harness
         r.params = in.map();
         r.savedPath = in.string();
         r.error = in.string();
-        for (double *d : {&r.solveTime, &r.plannerDataTime, &r.pathLength, &r.cost})
+        r.console.resize(in.count(12));
+        for (auto &m : r.console)
+        {
+            m.level = in.raw<std::int32_t>();
+            m.text = in.string();
+        }
+        for (std::uint64_t *n : {&r.consoleDropped, &r.warnings, &r.errors})
+            *n = in.raw<std::uint64_t>();
+        for (double *d : {&r.solveTime, &r.plannerDataTime, &r.pathLength, &r.cost, &r.residentAtStop, &r.residentAtStart})
             *d = in.raw<double>();
         const auto flags = in.raw<std::uint8_t>();
-        if (flags > 3)
+        if (flags > 7)
             throw RecordError("run record has bad flags " + std::to_string(flags));
         r.solved = (flags & 1) != 0;
         r.ok = (flags & 2) != 0;
+        r.memoryExceeded = (flags & 4) != 0;
         if (!in.done())
             throw RecordError("run record has " + std::to_string(length - in.at()) + " unread payload bytes");
         return r;

@@ -9,7 +9,7 @@
 ///   "KSRR"  u32 version  u64 payload-length  payload  u64 FNV-1a-64(payload)
 /// @endcode
 /// In the payload a string is u64 length + bytes, a double its 8 bytes, a list u64 count +
-/// items. Any byte of a name or value may be a tab or a newline; NaN and ±∞ travel exactly.
+/// items; a console message its level (i32) and text. Any byte of a name or value may be a tab or a newline; NaN and ±∞ travel exactly.
 /// A message that is truncated, has trailing bytes, a wrong length, magic, version or
 /// checksum is rejected (RecordError), never half-read.
 
@@ -22,6 +22,14 @@
 
 namespace kinosteer::harness
 {
+    /// One OMPL console message of a run.
+    struct ConsoleMessage
+    {
+        int level{0};      ///< ompl::msg::LogLevel (LOG_DEBUG 0 … LOG_ERROR 3)
+        std::string text;  ///< the message as OMPL formatted it (without file and line)
+        bool operator==(const ConsoleMessage &o) const { return level == o.level && text == o.text; }
+    };
+
     /// The result of one run.
     struct RunRecord
     {
@@ -37,6 +45,16 @@ namespace kinosteer::harness
         std::string savedPath;
         /// What the run threw, if it did ("" otherwise).
         std::string error;
+        /// The run's OMPL console messages, in order, the first 64 KiB of them (ConsoleCapture).
+        std::vector<ConsoleMessage> console;
+        std::uint64_t consoleDropped{0};  ///< messages past the kept ones
+        std::uint64_t warnings{0};        ///< OMPL warnings of the run (kept or not)
+        std::uint64_t errors{0};          ///< OMPL errors of the run (kept or not)
+        /// solve() was stopped at [benchmark] mem_limit (resident memory that far above the
+        /// run's start), as OMPL's Benchmark stops it; the planner's status stands.
+        bool memoryExceeded{false};
+        double residentAtStop{0.0};   ///< the resident memory that stopped it, MB
+        double residentAtStart{0.0};  ///< resident memory of the run's process at its start, MB
         double solveTime{0.0};        ///< the planner's solve(), seconds
         double plannerDataTime{0.0};  ///< getPlannerData() for the tree size, seconds
         double pathLength{0.0};       ///< workspace length of the solution (∞ without one)

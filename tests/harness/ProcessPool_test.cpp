@@ -1,13 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The process pool: every task runs in its own child; bytes come back; an exception, a
-// signal, a time overrun and an address-space limit are reported, and the pool goes on.
+// signal, a time overrun, resident memory past its limit and an address-space limit are
+// reported, and the pool goes on; each child's peak resident memory and CPU time are measured.
 
 #include "harness/ProcessPool.h"
 #include "harness/RunRecord.h"
 
 #include <gtest/gtest.h>
 
+#include <sys/mman.h>
+
+#include <chrono>
 #include <csignal>
+#include <cstring>
+#include <ctime>
 #include <cstdlib>
 #include <map>
 #include <new>
@@ -90,7 +96,7 @@ TEST(ProcessPool, AChildPastItsTimeIsKilled)
 TEST(ProcessPool, TheAddressSpaceLimitHoldsInTheChild)
 {
     ProcessLimits limits;
-    limits.memoryMB = 512;
+    limits.addressSpaceMB = 512;
     const auto out = runAll(1, limits, [](std::size_t) -> std::string {
         try
         {
@@ -106,6 +112,91 @@ TEST(ProcessPool, TheAddressSpaceLimitHoldsInTheChild)
     EXPECT_EQ(out.at(0).bytes, "bad_alloc");
 }
 #endif
+
+namespace
+{
+    /// Touches @p mb MB (resident), then sleeps until killed (or returns after 5 s).
+    std::string touchAndWait(std::size_t mb)
+    {
+        static std::vector<char> *keep = new std::vector<char>();
+        keep->assign(mb << 20, 1);
+        std::this_thread::sleep_for(std::chrono::seconds(5));
+        return "survived with " + std::to_string(keep->size() >> 20) + " MB";
+    }
+}  // namespace
+
+TEST(ProcessPool, AChildPastItsResidentMemoryLimitIsKilledAndTheOthersAreNot)
+{
+    ProcessLimits limits;
+    limits.jobs = 2;
+    limits.residentMB = 150;
+    const auto out = runAll(2, limits, [](std::size_t i) -> std::string {
+        if (i == 0)
+            return touchAndWait(400);
+        return "small";
+    });
+    ASSERT_EQ(out.size(), 2u);
+    const ChildOutcome &big = out.at(0);
+    EXPECT_TRUE(big.memoryKilled);
+    EXPECT_FALSE(big.killed);
+    EXPECT_FALSE(big.finished());
+    EXPECT_EQ(big.signal, SIGKILL);
+    EXPECT_GT(big.residentAtKill, 150.0);
+    EXPECT_GT(big.peakResidentMB, 150.0);
+    EXPECT_LT(big.wallTime, 4.0) << "killed at once, not after its 5 s";
+    EXPECT_NE(big.describe().find("was killed at "), std::string::npos) << big.describe();
+    EXPECT_NE(big.describe().find(" MB resident"), std::string::npos) << big.describe();
+    EXPECT_TRUE(out.at(1).finished());
+    EXPECT_EQ(out.at(1).bytes, "small");
+    EXPECT_FALSE(out.at(1).memoryKilled);
+}
+
+TEST(ProcessPool, ALargeAddressSpaceWithLittleResidentMemoryIsNotKilled)
+{
+    ProcessLimits limits;
+    limits.residentMB = 150;
+    const auto out = runAll(1, limits, [](std::size_t) -> std::string {
+        // 4 GiB of address space, 8 MB of it touched.
+        const std::size_t size = std::size_t(4) << 30;
+        void *p = mmap(nullptr, size, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+        if (p == MAP_FAILED)
+            return "mmap failed";
+        std::memset(p, 1, std::size_t(8) << 20);
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));  // polled ~10 times
+        return "ok";
+    });
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_TRUE(out.at(0).finished()) << out.at(0).describe();
+    EXPECT_EQ(out.at(0).bytes, "ok");
+    EXPECT_LT(out.at(0).peakResidentMB, 150.0);
+}
+
+TEST(ProcessPool, PeakResidentMemoryAndCpuTimeOfEachChildAreMeasured)
+{
+    const auto out = runAll(2, ProcessLimits{}, [](std::size_t i) -> std::string {
+        if (i == 0)
+        {
+            static std::vector<char> *keep = new std::vector<char>(std::size_t(200) << 20, 1);
+            return std::to_string(keep->size());
+        }
+        // 0.3 s of this process's CPU time (however loaded the machine is).
+        volatile double x = 0;
+        timespec ts{};
+        do
+        {
+            for (int k = 0; k < 100000; ++k)
+                x = x + 1.0;
+            clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+        } while (static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec) < 0.3);
+        return "spun";
+    });
+    ASSERT_EQ(out.size(), 2u);
+    EXPECT_GT(out.at(0).peakResidentMB, 200.0);
+    EXPECT_LT(out.at(1).peakResidentMB, out.at(0).peakResidentMB - 150.0);
+    EXPECT_GE(out.at(1).cpuTime, 0.3);
+    EXPECT_LT(out.at(1).cpuTime, 1.5);
+    EXPECT_GT(out.at(0).cpuTime, 0.0);  // touching 200 MB takes system time
+}
 
 TEST(ProcessPool, ATruncatedRecordFromAChildIsRejected)
 {

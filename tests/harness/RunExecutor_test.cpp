@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// One real planner run in this process (no fork): the record holds what the log needs, and
-// survives its wire form.
+// One real planner run in this process (no fork): the record holds what the log needs (OMPL's
+// console messages and memory too), and survives its wire form; mem_limit stops solve() on
+// resident memory as OMPL's Benchmark does.
 
 #include "harness/ProblemBuilder.h"
 #include "harness/RunExecutor.h"
+#include "harness/RunSupport.h"
 #include "harness/Variants.h"
+
+#include <ompl/base/PlannerStatus.h>
 
 #include <gtest/gtest.h>
 
@@ -85,6 +89,17 @@ TEST(RunExecutor, OneGeometricRunInProcess)
     for (const auto &row : r.progress)
         EXPECT_EQ(row.size(), rrt.progressNames.size());
     EXPECT_TRUE(r.savedPath.empty());  // save_paths = none
+    // OMPL's console, kept instead of printed: RRT reports the states it created.
+    bool created = false;
+    for (const auto &m : r.console)
+        created = created || (m.level == ompl::msg::LOG_INFO && m.text.find("Created") != std::string::npos);
+    EXPECT_TRUE(created) << r.console.size() << " messages";
+    EXPECT_EQ(r.consoleDropped, 0u);
+    EXPECT_EQ(r.errors, 0u);
+    // OMPL's "memory REAL": this process's resident memory after solve() (MB, not a delta).
+    EXPECT_GT(std::stod(r.props.at("memory REAL")), 1.0);
+    EXPECT_LE(std::stod(r.props.at("memory REAL")), peakResidentMB() + 1.0);
+    EXPECT_FALSE(r.memoryExceeded);
 
     const RunRecord back = deserialize(serialize(r));
     EXPECT_EQ(back.props, r.props);
@@ -110,4 +125,32 @@ TEST(RunExecutor, OneControlRunInProcess)
     EXPECT_TRUE(std::isfinite(r.cost));
     EXPECT_GT(r.cost, 0.0);  // measured along the propagated states (OMPL's PathControl::cost is 0)
     EXPECT_TRUE(std::isfinite(std::stod(r.props.at("duration REAL"))));
+}
+
+TEST(RunExecutor, MemLimitStopsSolveOnResidentMemoryWithThePlannersStatus)
+{
+    // The goal is walled in: RRT grows its tree until something stops it. mem_limit = 4 MB
+    // of resident memory above the run's start stops it long before the 60 s time limit.
+    std::string text = kConfig;
+    text.replace(text.find("world.primitives = box 0 -4 1 4"), 31,
+                 "world.primitives = box 0 -4 1 4; box 5 1.5 3 0.4; box 5 -1.5 3 0.4; box 3.3 0 0.4 3.4; box 6.7 0 0.4 "
+                 "3.4");
+    text.replace(text.find("time_limit = 20"), 15, "time_limit = 60\nmem_limit = 4");
+    const IniConfig cfg = IniConfig::parse(text, "walled.cfg");
+    std::vector<std::string> warnings;
+    const Problem pb = buildProblem(cfg, ProblemOverrides{}, warnings);
+    ASSERT_EQ(pb.memLimit, 4.0);
+    const std::vector<PreparedVariant> variants = prepareVariants(pb, warnings);
+    RunExecutor executor(pb, variantNamed(variants, "geometric_RRT[analytical]"), 5);
+    const RunRecord r = executor.run();
+    ASSERT_TRUE(r.ok);
+    EXPECT_FALSE(r.solved);
+    EXPECT_TRUE(r.memoryExceeded);
+    EXPECT_LT(r.solveTime, 50.0);
+    EXPECT_GE(r.residentAtStop, r.residentAtStart + 4.0);
+    // The planner's own status, as OMPL's Benchmark records it (not a crash).
+    const int status = std::stoi(r.props.at("status ENUM"));
+    EXPECT_TRUE(status == ompl::base::PlannerStatus::TIMEOUT || status == ompl::base::PlannerStatus::APPROXIMATE_SOLUTION)
+        << status;
+    EXPECT_GE(std::stod(r.props.at("memory REAL")), r.residentAtStart + 4.0);
 }

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The run record's wire form: exact round trips (tabs, newlines, NaN, ±∞, empty lists) and
-// every truncated or corrupted message rejected.
+// every truncated or corrupted message rejected; the console messages a run keeps and their
+// sidecar text.
 
+#include "harness/ConsoleSidecar.h"
 #include "harness/RunRecord.h"
 
 #include <gtest/gtest.h>
@@ -27,6 +29,13 @@ namespace
         r.plannerDataTime = -0.0;
         r.pathLength = INFINITY;
         r.cost = std::numeric_limits<double>::quiet_NaN();
+        r.console = {{1, "RRT: Starting planning with 1 states\nand a tab\t"}, {2, ""}, {3, "error text"}};
+        r.consoleDropped = 17;
+        r.warnings = 5;
+        r.errors = (std::uint64_t(1) << 40) + 3;
+        r.memoryExceeded = true;
+        r.residentAtStop = 612.25;
+        r.residentAtStart = 30.5;
         r.solved = true;
         r.ok = false;
         return r;
@@ -54,6 +63,13 @@ namespace
         EXPECT_TRUE(sameDouble(a.cost, b.cost));
         EXPECT_EQ(a.solved, b.solved);
         EXPECT_EQ(a.ok, b.ok);
+        EXPECT_EQ(a.console, b.console);
+        EXPECT_EQ(a.consoleDropped, b.consoleDropped);
+        EXPECT_EQ(a.warnings, b.warnings);
+        EXPECT_EQ(a.errors, b.errors);
+        EXPECT_EQ(a.memoryExceeded, b.memoryExceeded);
+        EXPECT_TRUE(sameDouble(a.residentAtStop, b.residentAtStop));
+        EXPECT_TRUE(sameDouble(a.residentAtStart, b.residentAtStart));
     }
 }  // namespace
 
@@ -66,6 +82,13 @@ TEST(RunRecord, RoundTripKeepsTabsNewlinesNanAndInfinity)
     EXPECT_EQ(back.poses[1][1], INFINITY);
     EXPECT_EQ(back.poses[1][2], -INFINITY);
     EXPECT_EQ(back.props.at("name\twith tab"), "value\nwith\nnewlines");
+    ASSERT_EQ(back.console.size(), 3u);
+    EXPECT_EQ(back.console[0].text, "RRT: Starting planning with 1 states\nand a tab\t");
+    EXPECT_EQ(back.console[2].level, 3);
+    EXPECT_EQ(back.consoleDropped, 17u);
+    EXPECT_EQ(back.errors, (std::uint64_t(1) << 40) + 3);
+    EXPECT_TRUE(back.memoryExceeded);
+    EXPECT_EQ(back.residentAtStop, 612.25);
 }
 
 TEST(RunRecord, RoundTripOfAnEmptyRecord)
@@ -103,4 +126,63 @@ TEST(RunRecord, TextIsNotARecord)
 {
     EXPECT_THROW(kinosteer::harness::deserialize("time REAL\t0.5\nend\t1\n"), RecordError);
     EXPECT_THROW(kinosteer::harness::deserialize(""), RecordError);
+}
+
+// The console messages a run keeps, and their sidecar beside the log.
+TEST(ConsoleSidecar, CaptureKeepsTheFirstBytesAndCountsEveryWarningAndError)
+{
+    using namespace kinosteer::harness;
+    ConsoleCapture capture(20);
+    capture.log("0123456789", ompl::msg::LOG_INFO, "f.cpp", 1);
+    capture.log("warn", ompl::msg::LOG_WARN, "f.cpp", 2);
+    capture.log("too long for the rest", ompl::msg::LOG_ERROR, "f.cpp", 3);
+    capture.log("w", ompl::msg::LOG_WARN, "f.cpp", 4);  // would fit, but the kept ones stay a prefix
+    RunRecord r;
+    capture.moveInto(r);
+    ASSERT_EQ(r.console.size(), 2u);
+    EXPECT_EQ(r.console[0], (ConsoleMessage{ompl::msg::LOG_INFO, "0123456789"}));
+    EXPECT_EQ(r.console[1], (ConsoleMessage{ompl::msg::LOG_WARN, "warn"}));
+    EXPECT_EQ(r.consoleDropped, 2u);
+    EXPECT_EQ(r.warnings, 2u);
+    EXPECT_EQ(r.errors, 1u);
+}
+
+TEST(ConsoleSidecar, OMPLMessagesGoToTheCaptureWhileItIsInstalled)
+{
+    using namespace kinosteer::harness;
+    ConsoleCapture capture;
+    ompl::msg::OutputHandler *before = ompl::msg::getOutputHandler();
+    {
+        const ScopedConsoleCapture scoped(capture);
+        OMPL_WARN("planner %s warns", "X");
+        OMPL_DEBUG("below LOG_INFO: not kept");
+        OMPL_INFORM("informs");
+    }
+    EXPECT_EQ(ompl::msg::getOutputHandler(), before);
+    OMPL_WARN("after: not captured");
+    RunRecord r;
+    capture.moveInto(r);
+    ASSERT_EQ(r.console.size(), 2u);
+    EXPECT_EQ(r.console[0].text, "planner X warns");
+    EXPECT_EQ(levelName(r.console[0].level), "warning");
+    EXPECT_EQ(levelName(r.console[1].level), "info");
+    EXPECT_EQ(r.warnings, 1u);
+}
+
+TEST(ConsoleSidecar, TextIsOneEscapedLinePerMessageAndThePathFollowsTheLog)
+{
+    using namespace kinosteer::harness;
+    std::vector<RunConsole> runs = {
+        {"geometric_RRT[analytical]", 0, {{ompl::msg::LOG_INFO, "a\tb\nc\\d\r"}, {ompl::msg::LOG_ERROR, "bad"}}, 0},
+        {"control_KPIECE1[sampled]", 3, {{ompl::msg::LOG_DEBUG, ""}}, 12}};
+    EXPECT_EQ(consoleText(runs),
+              "# kinosteer console 1: planner\trun\tlevel\tmessage\n"
+              "geometric_RRT[analytical]\t0\tinfo\ta\\tb\\nc\\\\d\\r\n"
+              "geometric_RRT[analytical]\t0\terror\tbad\n"
+              "control_KPIECE1[sampled]\t3\tdebug\t\n"
+              "control_KPIECE1[sampled]\t3\tdropped\t12\n");
+    EXPECT_EQ(consoleText({}), "# kinosteer console 1: planner\trun\tlevel\tmessage\n");
+    EXPECT_EQ(consolePathFor("out/tiny.log"), "out/tiny.console");
+    EXPECT_EQ(consolePathFor("out/tiny.shard1of2.log"), "out/tiny.shard1of2.console");
+    EXPECT_EQ(consolePathFor("out/tiny"), "out/tiny.console");
 }
