@@ -28,6 +28,12 @@ include(GNUInstallDirs)
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 include(CMakePackageConfigHelpers)
 include(KinosteerDependencies)   # OMPL, Eigen, Boost (also used by the installed package)
+# Builds against OMPL 1.5 to 2.0 (include/kinosteer/ompl/OmplCompat.h holds the differences).
+if(OMPL_VERSION VERSION_LESS 1.5 OR OMPL_VERSION VERSION_GREATER_EQUAL 3)
+  message(FATAL_ERROR "Kinosteer builds against OMPL 1.5 to 2.x; found OMPL ${OMPL_VERSION} in ${ompl_DIR}")
+endif()
+message(STATUS "Kinosteer: OMPL ${OMPL_VERSION} from ${ompl_DIR}")
+set(KINOSTEER_OMPL_VERSION_FOUND "${OMPL_VERSION}" CACHE INTERNAL "the OMPL version this build uses")
 
 if(KINOSTEER_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
