@@ -218,6 +218,16 @@ namespace kinosteer::harness
             progress.finished = std::move(finishedName);
             reportProgress(opt, progress);
         };
+        // SIGINT / SIGTERM: every child killed, Interrupted thrown, nothing written.
+        struct EndProgressLine
+        {
+            bool on;
+            ~EndProgressLine()
+            {
+                if (on)
+                    std::cerr << "\n";
+            }
+        } endLine{opt.progress};
         runInChildren(
             jobs.size(), limits,
             [&](std::size_t i) { return runInChild(pb, variants[jobs[i].variant], seedOf(jobs[i])); },
@@ -233,8 +243,6 @@ namespace kinosteer::harness
                 inFlight[i] = nameOf(i);
                 report("");
             });
-        if (opt.progress)
-            std::cerr << "\n";
         collector.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         return result;
     }

@@ -48,9 +48,44 @@ namespace kinosteer::harness
             return true;
         }
 
-        /// The child's side: limits, the task, its bytes down the pipe, _exit.
+        /// The signal that interrupted the pool (0: none yet).
+        volatile std::sig_atomic_t gInterrupt = 0;
+
+        extern "C" void onInterrupt(int sig) { gInterrupt = sig; }
+
+        /// SIGINT and SIGTERM → gInterrupt while it lives; the previous handlers after.
+        class InterruptGuard
+        {
+        public:
+            InterruptGuard()
+            {
+                gInterrupt = 0;
+                struct sigaction sa;
+                std::memset(&sa, 0, sizeof sa);
+                sa.sa_handler = onInterrupt;
+                sigemptyset(&sa.sa_mask);
+                sigaction(SIGINT, &sa, &oldInt_);
+                sigaction(SIGTERM, &sa, &oldTerm_);
+            }
+            ~InterruptGuard()
+            {
+                sigaction(SIGINT, &oldInt_, nullptr);
+                sigaction(SIGTERM, &oldTerm_, nullptr);
+            }
+            InterruptGuard(const InterruptGuard &) = delete;
+            InterruptGuard &operator=(const InterruptGuard &) = delete;
+
+        private:
+            struct sigaction oldInt_, oldTerm_;
+        };
+
+        /// The child's side: its own process group, default signal handling, limits, the
+        /// task, its bytes down the pipe, _exit.
         [[noreturn]] void childMain(int fd, std::size_t index, const ProcessLimits &limits, const ChildTask &task)
         {
+            setpgid(0, 0);
+            signal(SIGINT, SIG_DFL);
+            signal(SIGTERM, SIG_DFL);
             if (limits.addressSpaceMB > 0)
             {
                 struct rlimit rl;
@@ -89,6 +124,7 @@ namespace kinosteer::harness
                 close(fds[0]);
                 childMain(fds[1], index, limits, task);
             }
+            setpgid(pid, pid);  // also here: no window in which the child is in ours
             close(fds[1]);
             return Child{pid, fds[0], index, std::string(), Clock::now()};
         }
@@ -147,6 +183,13 @@ namespace kinosteer::harness
         }
     }  // namespace
 
+    Interrupted::Interrupted(int sig)
+      : std::runtime_error(std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : strsignal(sig)) +
+                           ": every run's process was killed"),
+        signal_(sig)
+    {
+    }
+
     std::string ChildOutcome::describe() const
     {
         if (killed)
@@ -162,10 +205,31 @@ namespace kinosteer::harness
                        const ChildStarted &started)
     {
         std::vector<Child> running;
+        const InterruptGuard guard;
+        // Whatever ends the loop early (a signal, a failed fork, a callback that throws)
+        // leaves no child behind.
+        struct KillAll
+        {
+            std::vector<Child> &running;
+            ~KillAll()
+            {
+                for (Child &c : running)
+                {
+                    kill(-c.pid, SIGKILL);  // its process group: whatever it started too
+                    kill(c.pid, SIGKILL);
+                    close(c.fd);
+                    while (waitpid(c.pid, nullptr, 0) < 0 && errno == EINTR)
+                    {
+                    }
+                }
+            }
+        } killAll{running};
         std::size_t next = 0;
         const std::size_t jobs = limits.jobs > 0 ? limits.jobs : 1;
         while (next < count || !running.empty())
         {
+            if (gInterrupt != 0)
+                throw Interrupted(static_cast<int>(gInterrupt));
             while (next < count && running.size() < jobs)
             {
                 running.push_back(spawn(next++, limits, task));

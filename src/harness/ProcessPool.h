@@ -6,10 +6,13 @@
 /// child far past its time is killed, a child's bytes come back through a pipe, a crash (a
 /// signal, an exit code) is reported, not fatal, and each child's peak resident memory and
 /// CPU time come from wait4. An address-space limit (RLIMIT_AS) is an option, off unless
-/// asked for. It knows nothing of what the tasks do.
+/// asked for. Each child is in its own process group; SIGINT or SIGTERM to the parent while
+/// children run kills every child, reaps it and throws Interrupted. It knows nothing of what
+/// the tasks do.
 
 #include <cstddef>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 namespace kinosteer::harness
@@ -58,12 +61,27 @@ namespace kinosteer::harness
     /// Called in the parent as each child ends, in the order they end.
     using ChildDone = std::function<void(ChildOutcome)>;
 
+    /// SIGINT or SIGTERM reached the parent during runInChildren: every child was killed and
+    /// reaped, no task after it started.
+    class Interrupted : public std::runtime_error
+    {
+    public:
+        /// @p signal: the signal that came (SIGINT, SIGTERM).
+        explicit Interrupted(int signal);
+        int signal() const { return signal_; }  ///< the signal that came
+
+    private:
+        int signal_;
+    };
+
     /// Called in the parent as each child starts, with its task's index.
     using ChildStarted = std::function<void(std::size_t task)>;
 
     /// Runs tasks 0 … @p count − 1 (started in that order), at most limits.jobs at once, each
     /// in a fresh child; @p started (if set) is told of each start.
-    /// @throws std::system_error if a pipe or fork fails.
+    /// SIGINT and SIGTERM are caught meanwhile (the previous handlers are restored after).
+    /// @throws std::system_error if a pipe or fork fails (the children started are killed).
+    /// @throws Interrupted on SIGINT or SIGTERM, once every child is killed and reaped.
     void runInChildren(std::size_t count, const ProcessLimits &limits, const ChildTask &task, const ChildDone &done,
                        const ChildStarted &started = {});
 }  // namespace kinosteer::harness
