@@ -418,6 +418,9 @@ namespace kinosteer::harness
             double sampledClosest{std::numeric_limits<double>::quiet_NaN()};
             double sampledMedianGoalDistance{std::numeric_limits<double>::quiet_NaN()};
             double tolerance{std::numeric_limits<double>::quiet_NaN()};
+            std::string fastest, cheapest;  ///< lowest median first-solution time, lowest final median cost
+            double fastestTime{std::numeric_limits<double>::quiet_NaN()};
+            double cheapestCost{std::numeric_limits<double>::quiet_NaN()};
         };
 
         Headline headlineOf(const Experiment &e, const std::vector<PlannerSummary> &sums)
@@ -449,6 +452,14 @@ namespace kinosteer::harness
                         }
                 }
             h.sampledMedianGoalDistance = median(sampledDistances);
+            for (const auto &s : sums)
+            {
+                const double t = censoredMedian(s.firstSolutionTimes, s.runs);
+                if (std::isfinite(t) && !(t >= h.fastestTime))
+                    h.fastest = s.name, h.fastestTime = t;
+                if (!s.convergence.empty() && !(s.convergence.back().median >= h.cheapestCost))
+                    h.cheapest = s.name, h.cheapestCost = s.convergence.back().median;
+            }
             return h;
         }
 
@@ -487,6 +498,10 @@ namespace kinosteer::harness
                 .member("sampled_within_tolerance", hl.sampledWithinTolerance)
                 .member("sampled_closest_goal_distance", hl.sampledClosest)
                 .member("sampled_median_goal_distance", hl.sampledMedianGoalDistance)
+                .member("fastest_planner", hl.fastest)
+                .member("fastest_median_first_solution_time", hl.fastestTime)
+                .member("cheapest_planner", hl.cheapest)
+                .member("cheapest_median_final_cost", hl.cheapestCost)
                 .endObject();
             json.key("planners").beginArray();
             for (const auto &s : sums)
@@ -662,6 +677,12 @@ namespace kinosteer::harness
             }
             if (!hl.analyticalPlanners && !hl.sampledPlanners)
                 h << sums.size() << " planners without a connection mode.";
+            if (!hl.fastest.empty())
+                h << "<br>Fastest to a first solution: <b>" << esc(hl.fastest) << "</b>, median " << sig(hl.fastestTime)
+                  << " s.";
+            if (!hl.cheapest.empty())
+                h << " Lowest best cost at the end: <b>" << esc(hl.cheapest) << "</b>, median " << sig(hl.cheapestCost)
+                  << ".";
             h << "</p>";
             for (const auto &w : in.sidecar.warnings)
                 h << "<p class='warn'>" << esc(w) << "</p>";

@@ -79,7 +79,7 @@ namespace kinosteer::harness::svg
     struct Frame
     {
         std::string id;      ///< the svg element's id (for tests and links)
-        std::string title;   ///< its <title>, read by screen readers and hovering
+        std::string title;   ///< its title element, read by screen readers and shown on hovering
         std::string xLabel, yLabel;
         int width{780}, height{300}, left{64}, right{250}, top{14}, bottom{44};
     };

@@ -299,6 +299,10 @@ TEST(Report, SingleReportHasEverySectionAndIsDeterministic)
     // 2 of 3 analytical RRT* runs and all 6 other analytical runs solved; 1 of 4 sampled runs within 0.05.
     EXPECT_NE(a.html.find("8/9 runs solved, 8 arriving exactly"), std::string::npos) << a.html;
     EXPECT_NE(a.html.find("1 ended within the goal tolerance 0.05"), std::string::npos);
+    EXPECT_NE(a.html.find("Fastest to a first solution: <b>geometric_RRT[analytical]</b>, median 0.02 s."),
+              std::string::npos);
+    EXPECT_NE(a.html.find("Lowest best cost at the end: <b>geometric_RRTstar[analytical]</b>, median 8.5."),
+              std::string::npos);
     for (const char *key : {"\"cpu_model\":\"AMD EPYC\"", "\"cores\":2", "\"config_text\":\"[problem]\\nname = a<b>\\n\"",
                             "\"sampled_within_tolerance\":1", "\"time_ratio_is_upper_bound\":true",
                             "\"solved_by_time\":[[0.15,0.3333333333333333],[0.2,0.6666666666666666]]",
