@@ -1,0 +1,627 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+/// @file SteeringNearestNeighbors.h
+/// Exact nearest neighbours for Kinosteer's steering spaces: an ompl::NearestNeighbors<T>
+/// that returns exactly what a brute-force scan (ompl::NearestNeighborsLinear) returns, but
+/// solves the steering problem only for the few elements that a cheap, proven lower bound of
+/// the steering cost cannot rule out.
+///
+/// **How it finds the states.** OMPL's planners store their own element type (RRT*'s
+/// `Motion *`) and set the distance function themselves. The container keeps the planner's
+/// distance function for every exact value it returns (so results are exact whatever that
+/// function computes, as long as the bound below is a lower bound of it) and reads each
+/// element's state through a state function: by default `e->state` for pointer-like
+/// elements with a `state` member (the Motion of RRT, RRT*, RRT#, RRTXstatic, LazyRRT,
+/// TRRT) or a `state_` member (SST, LBT-RRT) and the element itself for `ompl::base::State` pointers; other element types
+/// (PRM's graph vertices) need setStateFunction(), and without one the container scans all
+/// elements (exact, no pruning).
+///
+/// **How it finds the space.** OMPL's `planner->setNearestNeighbors<NN>()` default-constructs
+/// the container, so the space comes from the constructor, from setStateSpace(), or — for
+/// default construction — from the innermost SteeringNearestNeighborsScope of the calling
+/// thread; useSteeringNearestNeighbors(planner) is the one line that does it for a planner.
+/// Without a space (or on a space without a bound: the LQR double integrator, Reeds–Shepp
+/// with reverse_weight 0, OMPL's own spaces) the container is an exact linear scan.
+///
+/// **The bounds** (SteeringNeighborBound::of; each a lower bound of every connection's cost):
+/// - Dubins (both modes) and Reeds–Shepp: a path of length L from p to q with curvature at
+///   most 1/ρ has L ≥ ‖q − p‖ (a curve is no shorter than its chord) and L ≥ ρ·|wrap(θ_q − θ_p)|
+///   (the heading changes by ∫κ ds ≤ L/ρ, and the net change is at least the wrapped one).
+///   Symmetric Dubins is the minimum of two such lengths, so the same bound holds for it; the
+///   bound is symmetric, so it serves both argument orders of the asymmetric Dubins cost.
+///   Weighted Reeds–Shepp, L_f + w_rev·L_r + w_cusp·n ≥ min(1, w_rev)·(L_f + L_r): the same
+///   bounds times min(1, w_rev) (a cusp cost only adds; the minimum over the candidate words
+///   is the minimum of costs that each satisfy the bound).
+/// - Every other space with SteeringSpaceHooks::informedBound(): its model's lower bound of
+///   every chain of connections (hence of one connection), through the model's coordinates q:
+///   ‖q(a) − q(b)‖ ≤ σ·lb(a, b), so cost ≥ ‖Δq‖/σ, and |Δθ|/ω_max where the model bounds the
+///   heading rate (the sinusoidal unicycle: ‖Δp‖/v_max and |Δθ|/ω_max of its duration cost;
+///   the fixed-final-state double integrator: ‖Δv‖·2√r). SteeringInformedSampler.h derives
+///   these per space.
+/// Every bound is shrunk by a relative 1e-9 and an absolute 1e-12 of the problem's length
+/// scale, the coincidence level of the solvers, so that rounding in a solver can never make
+/// a pruned element cheaper than its bound.
+///
+/// **The index.** A uniform grid over the first two bound coordinates (the position for SE(2),
+/// the velocity for the double integrator), rebuilt when the element count doubles or an
+/// element falls outside it. A query visits cells in rings of growing Chebyshev distance
+/// around its own cell; a ring whose nearest point is farther than the current k-th best
+/// (or the radius) divided by the bound's coordinate scale ends the search, and inside a
+/// cell an element is solved only when its full bound (position and heading) does not
+/// exceed the k-th best. Results are sorted by distance (reportsSortedResults() is true).
+///
+/// **Safety net.** Every exact value is compared with its bound: if the distance function
+/// ever returns less than the bound (a planner whose distance is not the space's), the
+/// container warns once and scans linearly from then on.
+///
+/// **Thread safety**, as OMPL documents for NearestNeighborsGNAT: queries (nearest,
+/// nearestK, nearestR, size, list) are const, use only local storage and may run
+/// concurrently with each other; add, remove, clear and the setters need exclusive access.
+
+#include <ompl/base/StateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <memory>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/SteeringSpaceHooks.h"
+#include "kinosteer/steering/Angle.h"
+
+namespace kinosteer
+{
+    /// A cheap lower bound of a space's steering cost on features of its states (see the file
+    /// comment for the proofs): lb(a, b) = max(c_q·‖q(a) − q(b)‖, c_θ·|wrap(θ_a − θ_b)|).
+    struct SteeringNeighborBound
+    {
+        /// The features of one state: q (up to 3 coordinates) and the heading.
+        struct Features
+        {
+            std::array<double, 3> q{{0.0, 0.0, 0.0}};  ///< bound coordinates (unused ones 0)
+            double theta{0.0};                         ///< heading, rad (SE(2) spaces; else 0)
+        };
+
+        bool valid{false};          ///< false: no bound, scan linearly
+        bool planar{true};          ///< SE(2) state (q = x, y and θ = yaw); else model coordinates
+        double coordinateScale{0};  ///< c_q, cost per unit of ‖Δq‖
+        double headingScale{0};     ///< c_θ, cost per radian of |wrap Δθ| (0: not used)
+        double absoluteSlack{0};    ///< subtracted from every bound, cost units
+        std::string description;    ///< what the bound is, for logs and messages
+        /// The informed model whose coordinates q are used (non-planar spaces).
+        std::shared_ptr<const InformedBoundModel> model;
+
+        /// Relative shrink of every bound (rounding of the solvers).
+        static constexpr double kRelativeSlack = 1e-9;
+        /// Absolute shrink, in units of the problem's length scale (ρ for the cars, 1 s else).
+        static constexpr double kAbsoluteSlack = 1e-12;
+
+        /// The bound of @p space, or an invalid one when there is none (not a Kinosteer
+        /// steering space, or its informed model has no finite coordinate scale).
+        static SteeringNeighborBound of(const ompl::base::StateSpace &space)
+        {
+            SteeringNeighborBound b;
+            const double inf = std::numeric_limits<double>::infinity();
+            if (const auto *d = dynamic_cast<const DubinsStateSpace *>(&space))
+            {
+                // L ≥ ‖Δp‖ and L ≥ ρ|Δθ| for every Dubins path (and the symmetric minimum).
+                b.valid = true;
+                b.coordinateScale = 1.0;
+                b.headingScale = d->turningRadius();
+                b.absoluteSlack = kAbsoluteSlack * d->turningRadius();
+                b.description = "Dubins: max(|dp|, rho |dtheta|)";
+                return b;
+            }
+            if (const auto *rs = dynamic_cast<const ReedsSheppStateSpace *>(&space))
+            {
+                // L_f + w L_r + c n ≥ min(1, w)(L_f + L_r) ≥ min(1, w)·max(‖Δp‖, ρ|Δθ|).
+                const double k = std::min(1.0, rs->steering().costWeights().reverseWeight);
+                if (!(k > 0.0))
+                    return b;
+                b.valid = true;
+                b.coordinateScale = k;
+                b.headingScale = k * rs->turningRadius();
+                b.absoluteSlack = kAbsoluteSlack * rs->turningRadius();
+                b.description = "Reeds-Shepp: " + std::to_string(k) + " max(|dp|, rho |dtheta|)";
+                return b;
+            }
+            const auto *hooks = dynamic_cast<const SteeringSpaceHooks *>(&space);
+            if (hooks == nullptr)
+                return b;
+            std::shared_ptr<const InformedBoundModel> m = hooks->informedBound();
+            if (!m || !(m->scale > 0.0) || m->scale == inf || m->dimension == 0 || m->dimension > 3)
+                return b;
+            b.valid = true;
+            b.planar = m->layout == InformedBoundModel::Layout::Planar;
+            b.coordinateScale = 1.0 / m->scale;
+            b.headingScale = b.planar && m->headingRate > 0.0 ? 1.0 / m->headingRate : 0.0;
+            b.absoluteSlack = kAbsoluteSlack + m->absoluteSlack;
+            b.description = "informed model: |dq| / sigma" + std::string(b.headingScale > 0.0 ? ", |dtheta| / omega" : "") +
+                            " (" + m->description + ")";
+            b.model = std::move(m);
+            return b;
+        }
+
+        /// The features of @p s (a state of the space this bound was made for).
+        Features features(const ompl::base::State *s) const
+        {
+            Features f;
+            if (planar)
+            {
+                const auto *se2 = s->as<ompl::base::SE2StateSpace::StateType>();
+                f.q[0] = se2->getX();
+                f.q[1] = se2->getY();
+                f.theta = se2->getYaw();
+            }
+            else
+                model->coordinates(s, f.q.data());
+            return f;
+        }
+
+        /// The bound from the coordinates alone, c_q·‖Δq‖ (before the slack).
+        double coordinateBound(const Features &a, const Features &b) const
+        {
+            const double dx = a.q[0] - b.q[0], dy = a.q[1] - b.q[1], dz = a.q[2] - b.q[2];
+            return coordinateScale * std::sqrt(dx * dx + dy * dy + dz * dz);
+        }
+
+        /// lb(a, b) ≤ cost(a → b) and ≤ cost(b → a).
+        double operator()(const Features &a, const Features &b) const
+        {
+            double lb = coordinateBound(a, b);
+            if (headingScale > 0.0)
+                lb = std::max(lb, headingScale * std::fabs(wrapPi(a.theta - b.theta)));
+            return shrink(lb);
+        }
+
+        /// @p lb with the slacks applied (never below 0).
+        double shrink(double lb) const { return std::max(0.0, (1.0 - kRelativeSlack) * lb - absoluteSlack); }
+    };
+
+    namespace detail
+    {
+        /// Whether `e->state` of an element converts to a state pointer (OMPL's Motion *).
+        template <class T, class = void>
+        struct HasStateMember : std::false_type
+        {
+        };
+        template <class T>
+        struct HasStateMember<T, std::void_t<decltype(static_cast<const ompl::base::State *>(
+                                     std::declval<const T &>()->state))>> : std::true_type
+        {
+        };
+
+        /// Whether `e->state_` of an element converts to a state pointer (SST's, LBT-RRT's Motion *).
+        template <class T, class = void>
+        struct HasStateUnderscoreMember : std::false_type
+        {
+        };
+        template <class T>
+        struct HasStateUnderscoreMember<T, std::void_t<decltype(static_cast<const ompl::base::State *>(
+                                               std::declval<const T &>()->state_))>> : std::true_type
+        {
+        };
+
+        /// The default state function of element type T, or an empty function.
+        template <class T>
+        std::function<const ompl::base::State *(const T &)> defaultStateFunction()
+        {
+            if constexpr (std::is_convertible_v<T, const ompl::base::State *>)
+                return [](const T &e) { return static_cast<const ompl::base::State *>(e); };
+            else if constexpr (HasStateMember<T>::value)
+                return [](const T &e) { return static_cast<const ompl::base::State *>(e->state); };
+            else if constexpr (HasStateUnderscoreMember<T>::value)
+                return [](const T &e) { return static_cast<const ompl::base::State *>(e->state_); };
+            else
+                return {};
+        }
+
+        /// The calling thread's space for default-constructed containers (innermost scope).
+        inline ompl::base::StateSpacePtr &scopedNeighborSpace()
+        {
+            thread_local ompl::base::StateSpacePtr space;
+            return space;
+        }
+    }  // namespace detail
+
+    /// Makes containers default-constructed on this thread while it lives (what
+    /// `planner->setNearestNeighbors<SteeringNearestNeighbors>()` does) take @p space's bound.
+    /// Scopes nest; the previous space is restored on destruction.
+    class SteeringNearestNeighborsScope
+    {
+    public:
+        /// @param space the planner's state space.
+        explicit SteeringNearestNeighborsScope(ompl::base::StateSpacePtr space)
+          : previous_(std::exchange(detail::scopedNeighborSpace(), std::move(space)))
+        {
+        }
+        ~SteeringNearestNeighborsScope() { detail::scopedNeighborSpace() = std::move(previous_); }
+        SteeringNearestNeighborsScope(const SteeringNearestNeighborsScope &) = delete;
+        SteeringNearestNeighborsScope &operator=(const SteeringNearestNeighborsScope &) = delete;
+
+    private:
+        ompl::base::StateSpacePtr previous_;
+    };
+
+    /// Exact, steering-aware nearest neighbours (see the file comment).
+    /// @tparam T the element type (a planner's `Motion *`, a state pointer, …).
+    template <class T>
+    class SteeringNearestNeighbors : public ompl::NearestNeighbors<T>
+    {
+    public:
+        /// Maps an element to its state.
+        using StateFunction = std::function<const ompl::base::State *(const T &)>;
+
+        /// Takes the space of the calling thread's innermost SteeringNearestNeighborsScope (a
+        /// linear scan without one).
+        SteeringNearestNeighbors() : stateOf_(detail::defaultStateFunction<T>())
+        {
+            setStateSpace(detail::scopedNeighborSpace());
+        }
+
+        /// Uses the bound of @p space (whose states the elements hold).
+        explicit SteeringNearestNeighbors(const ompl::base::StateSpacePtr &space)
+          : stateOf_(detail::defaultStateFunction<T>())
+        {
+            setStateSpace(space);
+        }
+
+        ~SteeringNearestNeighbors() override = default;
+
+        /// Sets the space whose bound prunes (null: linear scan). Re-reads every element.
+        void setStateSpace(const ompl::base::StateSpacePtr &space)
+        {
+            bound_ = space ? SteeringNeighborBound::of(*space) : SteeringNeighborBound{};
+            space_ = space;
+            rebuild();
+        }
+
+        /// Sets how an element's state is found (overrides the default). Re-reads every element.
+        void setStateFunction(StateFunction f)
+        {
+            stateOf_ = std::move(f);
+            rebuild();
+        }
+
+        /// The bound in use (bound().valid is false when the container scans linearly).
+        const SteeringNeighborBound &bound() const { return bound_; }
+
+        /// Whether queries prune (a bound, a state function, and no bound violation seen).
+        bool prunes() const { return bound_.valid && static_cast<bool>(stateOf_) && !violated_.load(); }
+
+        /// Exact distance evaluations of all queries so far (diagnostics).
+        std::uint64_t distanceEvaluations() const { return evaluations_.load(std::memory_order_relaxed); }
+        /// Elements all queries so far considered (evaluated or pruned; diagnostics).
+        std::uint64_t candidatesConsidered() const { return considered_.load(std::memory_order_relaxed); }
+
+        void setDistanceFunction(const typename ompl::NearestNeighbors<T>::DistanceFunction &distFun) override
+        {
+            ompl::NearestNeighbors<T>::setDistanceFunction(distFun);
+            violated_.store(false);
+        }
+
+        bool reportsSortedResults() const override { return true; }
+
+        void clear() override
+        {
+            items_.clear();
+            cells_.clear();
+            nx_ = ny_ = 0;
+            builtSize_ = 0;
+        }
+
+        void add(const T &data) override
+        {
+            if (!space_ && items_.empty() && !warnedNoSpace_)
+            {
+                // `planner->setNearestNeighbors<SteeringNearestNeighbors>()` outside a scope.
+                warnedNoSpace_ = true;
+                OMPL_WARN("SteeringNearestNeighbors has no state space and scans linearly: use "
+                          "kinosteer::useSteeringNearestNeighbors(planner) or a SteeringNearestNeighborsScope");
+            }
+            items_.push_back(Item{data, featuresOf(data)});
+            if (!prunes())
+                return;
+            const std::size_t i = items_.size() - 1;
+            if (nx_ == 0)
+            {
+                if (items_.size() >= kMinIndexed)
+                    buildGrid();
+            }
+            else if (items_.size() >= 2 * builtSize_ || !inside(items_[i].f))
+                buildGrid();
+            else
+                cells_[cellOf(items_[i].f)].push_back(static_cast<std::uint32_t>(i));
+        }
+
+        void add(const std::vector<T> &data) override
+        {
+            for (const T &d : data)
+                items_.push_back(Item{d, featuresOf(d)});
+            buildGrid();
+        }
+
+        bool remove(const T &data) override
+        {
+            for (std::size_t i = 0; i < items_.size(); ++i)
+                if (items_[i].data == data)
+                {
+                    items_.erase(items_.begin() + static_cast<std::ptrdiff_t>(i));
+                    buildGrid();
+                    return true;
+                }
+            return false;
+        }
+
+        T nearest(const T &data) const override
+        {
+            std::vector<std::pair<double, std::size_t>> best;
+            search(data, 1, std::numeric_limits<double>::infinity(), best);
+            if (best.empty())
+                throw ompl::Exception("No elements found in nearest neighbors data structure");
+            return items_[best.front().second].data;
+        }
+
+        void nearestK(const T &data, std::size_t k, std::vector<T> &nbh) const override
+        {
+            nbh.clear();
+            if (k == 0)
+                return;
+            std::vector<std::pair<double, std::size_t>> best;
+            search(data, k, std::numeric_limits<double>::infinity(), best);
+            for (const auto &b : best)
+                nbh.push_back(items_[b.second].data);
+        }
+
+        void nearestR(const T &data, double radius, std::vector<T> &nbh) const override
+        {
+            nbh.clear();
+            std::vector<std::pair<double, std::size_t>> best;
+            search(data, std::numeric_limits<std::size_t>::max(), radius, best);
+            for (const auto &b : best)
+                nbh.push_back(items_[b.second].data);
+        }
+
+        std::size_t size() const override { return items_.size(); }
+
+        void list(std::vector<T> &data) const override
+        {
+            data.clear();
+            data.reserve(items_.size());
+            for (const Item &it : items_)
+                data.push_back(it.data);
+        }
+
+    private:
+        struct Item
+        {
+            T data;
+            SteeringNeighborBound::Features f;
+        };
+
+        /// Below this many elements the grid is not built (a scan is as fast).
+        static constexpr std::size_t kMinIndexed = 32;
+        /// Target number of elements per grid cell.
+        static constexpr double kPerCell = 2.0;
+
+        bool indexed() const { return prunes() && items_.size() >= kMinIndexed; }
+
+        SteeringNeighborBound::Features featuresOf(const T &data) const
+        {
+            if (!bound_.valid || !stateOf_)
+                return {};
+            return bound_.features(stateOf_(data));
+        }
+
+        bool inside(const SteeringNeighborBound::Features &f) const
+        {
+            return nx_ > 0 && f.q[0] >= lo_[0] && f.q[0] <= hi_[0] && f.q[1] >= lo_[1] && f.q[1] <= hi_[1];
+        }
+
+        std::size_t cellIndex(double v, int axis, std::size_t n) const
+        {
+            const double c = std::floor((v - lo_[axis]) / cell_);
+            if (!(c > 0.0))
+                return 0;
+            return std::min(n - 1, static_cast<std::size_t>(c));
+        }
+
+        std::size_t cellOf(const SteeringNeighborBound::Features &f) const
+        {
+            return cellIndex(f.q[0], 0, nx_) + nx_ * cellIndex(f.q[1], 1, ny_);
+        }
+
+        /// Re-reads every element's features and rebuilds the grid.
+        void rebuild()
+        {
+            for (Item &it : items_)
+                it.f = featuresOf(it.data);
+            buildGrid();
+        }
+
+        /// Rebuilds the grid over a box 1.5 times the elements' bounding box.
+        void buildGrid()
+        {
+            cells_.clear();
+            nx_ = ny_ = 0;
+            builtSize_ = items_.size();
+            if (!indexed())
+                return;
+            std::array<double, 2> lo{{items_[0].f.q[0], items_[0].f.q[1]}}, hi = lo;
+            for (const Item &it : items_)
+                for (int a = 0; a < 2; ++a)
+                {
+                    lo[a] = std::min(lo[a], it.f.q[a]);
+                    hi[a] = std::max(hi[a], it.f.q[a]);
+                }
+            const double ex = hi[0] - lo[0], ey = hi[1] - lo[1];
+            const double pad = 0.25 * std::max({ex, ey, 1e-9});
+            for (int a = 0; a < 2; ++a)
+            {
+                lo_[a] = lo[a] - pad;
+                hi_[a] = hi[a] + pad;
+            }
+            const double wx = hi_[0] - lo_[0], wy = hi_[1] - lo_[1];
+            // Square cells, about kPerCell elements each over the padded box.
+            const double cellsWanted = std::max(1.0, static_cast<double>(items_.size()) / kPerCell);
+            cell_ = std::sqrt(wx * wy / cellsWanted);
+            if (!(cell_ > 0.0))
+                cell_ = std::max(wx, wy);
+            nx_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(wx / cell_)));
+            ny_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(wy / cell_)));
+            constexpr std::size_t kMaxCells = std::size_t(1) << 22;
+            while (nx_ * ny_ > kMaxCells)
+            {
+                cell_ *= 2.0;
+                nx_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(wx / cell_)));
+                ny_ = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(wy / cell_)));
+            }
+            hi_[0] = lo_[0] + cell_ * static_cast<double>(nx_);
+            hi_[1] = lo_[1] + cell_ * static_cast<double>(ny_);
+            cells_.assign(nx_ * ny_, {});
+            for (std::size_t i = 0; i < items_.size(); ++i)
+                cells_[cellOf(items_[i].f)].push_back(static_cast<std::uint32_t>(i));
+        }
+
+        /// Keeps @p best the k smallest (distance, index) pairs within @p radius, sorted.
+        struct Best
+        {
+            std::size_t k;
+            double radius;
+            std::vector<std::pair<double, std::size_t>> &out;
+
+            /// The value a candidate must not exceed to matter.
+            double limit() const { return out.size() < k ? radius : std::min(radius, out.back().first); }
+
+            void offer(double d, std::size_t i)
+            {
+                if (d > radius || (out.size() >= k && !(d < out.back().first)))
+                    return;
+                auto pos = std::upper_bound(out.begin(), out.end(), std::make_pair(d, i),
+                                            [](const auto &a, const auto &b) { return a.first < b.first; });
+                out.insert(pos, std::make_pair(d, i));
+                if (out.size() > k)
+                    out.pop_back();
+            }
+        };
+
+        void search(const T &data, std::size_t k, double radius, std::vector<std::pair<double, std::size_t>> &out) const
+        {
+            out.clear();
+            Best best{k, radius, out};
+            const auto &dist = ompl::NearestNeighbors<T>::distFun_;
+            std::uint64_t evaluations = 0, considered = 0;
+            const bool prune = indexed() && nx_ > 0;
+            if (!prune)
+            {
+                for (std::size_t i = 0; i < items_.size(); ++i)
+                    best.offer(dist(items_[i].data, data), i);
+                evaluations = considered = items_.size();
+            }
+            else
+            {
+                const SteeringNeighborBound::Features fq = bound_.features(stateOf_(data));
+                bool ok = true;
+                // The query's cell (its projection onto the grid box: projecting onto a convex
+                // set does not increase distances to points inside it).
+                const std::size_t cx = cellIndex(fq.q[0], 0, nx_), cy = cellIndex(fq.q[1], 1, ny_);
+                const std::size_t rings = std::max(nx_, ny_);
+                for (std::size_t r = 0; r <= rings && ok; ++r)
+                {
+                    // Every point of a cell at Chebyshev index distance r ≥ 1 from the query's
+                    // cell lies at least (r − 1)·cell_ from the (projected) query.
+                    if (r >= 1 && bound_.shrink(bound_.coordinateScale * static_cast<double>(r - 1) * cell_) > best.limit())
+                        break;
+                    const long x0 = static_cast<long>(cx) - static_cast<long>(r), x1 = static_cast<long>(cx + r);
+                    const long y0 = static_cast<long>(cy) - static_cast<long>(r), y1 = static_cast<long>(cy + r);
+                    auto visit = [&](long x, long y) {
+                        if (!ok || x < 0 || y < 0 || x >= static_cast<long>(nx_) || y >= static_cast<long>(ny_))
+                            return;
+                        for (std::uint32_t i : cells_[static_cast<std::size_t>(x) + nx_ * static_cast<std::size_t>(y)])
+                        {
+                            ++considered;
+                            const double lb = bound_(items_[i].f, fq);
+                            if (lb > best.limit())
+                                continue;
+                            const double d = dist(items_[i].data, data);
+                            ++evaluations;
+                            if (d < lb)
+                            {
+                                ok = false;  // not a lower bound of this distance function
+                                return;
+                            }
+                            best.offer(d, i);
+                        }
+                    };
+                    // The cells of the ring: its top and bottom rows, then its side columns.
+                    for (long x = x0; x <= x1; ++x)
+                    {
+                        visit(x, y0);
+                        if (y1 != y0)
+                            visit(x, y1);
+                    }
+                    for (long y = y0 + 1; y < y1; ++y)
+                    {
+                        visit(x0, y);
+                        if (x1 != x0)
+                            visit(x1, y);
+                    }
+                }
+                if (!ok)
+                {
+                    if (!violated_.exchange(true))
+                        OMPL_WARN("SteeringNearestNeighbors: the distance function returned less than the steering "
+                                  "bound (%s); scanning linearly from now on",
+                                  bound_.description.c_str());
+                    out.clear();
+                    for (std::size_t i = 0; i < items_.size(); ++i)
+                        best.offer(dist(items_[i].data, data), i);
+                    evaluations += items_.size();
+                    considered += items_.size();
+                }
+            }
+            evaluations_.fetch_add(evaluations, std::memory_order_relaxed);
+            considered_.fetch_add(considered, std::memory_order_relaxed);
+        }
+
+        ompl::base::StateSpacePtr space_;
+        SteeringNeighborBound bound_;
+        StateFunction stateOf_;
+        std::vector<Item> items_;
+        std::vector<std::vector<std::uint32_t>> cells_;
+        std::array<double, 2> lo_{{0.0, 0.0}}, hi_{{0.0, 0.0}};
+        double cell_{1.0};
+        std::size_t nx_{0}, ny_{0};
+        std::size_t builtSize_{0};
+        bool warnedNoSpace_{false};
+        mutable std::atomic<bool> violated_{false};
+        mutable std::atomic<std::uint64_t> evaluations_{0};
+        mutable std::atomic<std::uint64_t> considered_{0};
+    };
+
+    /// Gives @p planner a SteeringNearestNeighbors on its own state space: the one line
+    /// `kinosteer::useSteeringNearestNeighbors(*planner);` for every OMPL planner with a
+    /// `template <template <typename> class NN> void setNearestNeighbors()` (RRT, RRT*,
+    /// InformedRRT*, SORRT*, RRT#, RRTXstatic, LazyRRT, TRRT, SST, PRM, …). Like OMPL's
+    /// setNearestNeighbors() it clears the planner.
+    template <class Planner>
+    void useSteeringNearestNeighbors(Planner &planner)
+    {
+        SteeringNearestNeighborsScope scope(planner.getSpaceInformation()->getStateSpace());
+        planner.template setNearestNeighbors<SteeringNearestNeighbors>();
+    }
+}  // namespace kinosteer

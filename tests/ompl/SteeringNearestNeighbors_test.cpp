@@ -1,0 +1,396 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// SteeringNearestNeighbors: exactly what a brute-force scan (OMPL's NearestNeighborsLinear)
+// returns, for nearest / nearestK / nearestR, both argument orders of the distance, every
+// Kinosteer space with a bound (and the linear fallback on the others), random and clustered
+// trees; OMPL's own NearestNeighbors test pattern (tests/datastructures/nearestneighbors.cpp:
+// add, nearest of every element is itself, nearestK/nearestR against a linear scan, remove,
+// list, clear); the planner hook (RRT* through useSteeringNearestNeighbors).
+
+#include <gtest/gtest.h>
+
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "TestSeed.h"
+#include "kinosteer/ompl/DoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/DubinsStateSpace.h"
+#include "kinosteer/ompl/LqrDoubleIntegratorStateSpace.h"
+#include "kinosteer/ompl/ReedsSheppStateSpace.h"
+#include "kinosteer/ompl/SteeringNearestNeighbors.h"
+#include "kinosteer/ompl/UnicycleSinusoidStateSpace.h"
+
+namespace
+{
+    namespace ob = ompl::base;
+    using kinosteer::SteeringNearestNeighbors;
+
+    /// A planner's tree node, as OMPL's RRT* has it.
+    struct Motion
+    {
+        ob::State *state{nullptr};
+    };
+
+    struct NamedSpace
+    {
+        std::string name;
+        ob::StateSpacePtr space;
+        bool expectBound;
+    };
+
+    ob::RealVectorBounds box2(double lo, double hi)
+    {
+        ob::RealVectorBounds b(2);
+        b.setLow(lo);
+        b.setHigh(hi);
+        return b;
+    }
+
+    template <class S>
+    ob::StateSpacePtr se2(std::shared_ptr<S> s)
+    {
+        s->setBounds(box2(-10.0, 10.0));
+        s->setup();
+        return s;
+    }
+
+    std::vector<NamedSpace> spaces()
+    {
+        using namespace kinosteer;
+        std::vector<NamedSpace> out;
+        out.push_back({"dubins", se2(std::make_shared<DubinsStateSpace>(1.5)), true});
+        out.push_back({"dubins_symmetric", se2(std::make_shared<DubinsStateSpace>(1.5, true)), true});
+        out.push_back({"reeds_shepp", se2(std::make_shared<ReedsSheppStateSpace>(2.0)), true});
+        out.push_back({"reeds_shepp_w0.5_c1", se2(std::make_shared<ReedsSheppStateSpace>(1.0, ReedsSheppCost{0.5, 1.0})), true});
+        out.push_back({"reeds_shepp_w3", se2(std::make_shared<ReedsSheppStateSpace>(1.0, ReedsSheppCost{3.0, 0.0})), true});
+        out.push_back({"reeds_shepp_w0", se2(std::make_shared<ReedsSheppStateSpace>(1.0, ReedsSheppCost{0.0, 0.0})), false});
+        out.push_back({"unicycle", se2(std::make_shared<UnicycleSinusoidStateSpace>(2.0, 1.5)), true});
+        auto di = std::make_shared<DoubleIntegratorStateSpace<2>>(DoubleIntegratorLimits<2>::box(0.0, 10.0, 2.0, 1.5), 1.0);
+        di->setup();
+        out.push_back({"double_integrator", di, true});
+        auto lqr = std::make_shared<LqrDoubleIntegratorStateSpace<2>>(
+            LqrSteering<2>::withWeights(DoubleIntegratorLimits<2>::box(0.0, 10.0, 2.0, 1.5)));
+        lqr->setup();
+        out.push_back({"lqr_double_integrator", lqr, false});
+        auto plain = std::make_shared<ob::SE2StateSpace>();
+        plain->setBounds(box2(-10.0, 10.0));
+        plain->setup();
+        out.push_back({"ompl_se2", plain, false});
+        return out;
+    }
+
+    /// Owns the states of one test tree.
+    class Tree
+    {
+    public:
+        explicit Tree(ob::StateSpacePtr space) : space_(std::move(space)), sampler_(space_->allocStateSampler()) {}
+        ~Tree()
+        {
+            for (auto &m : motions_)
+                space_->freeState(m->state);
+        }
+        Motion *uniform()
+        {
+            auto m = std::make_unique<Motion>();
+            m->state = space_->allocState();
+            sampler_->sampleUniform(m->state);
+            motions_.push_back(std::move(m));
+            return motions_.back().get();
+        }
+        /// A state within @p spread (per coordinate) of @p near: near pairs, tiny moves, pure rotations.
+        Motion *near(const Motion *near, double spread)
+        {
+            auto m = std::make_unique<Motion>();
+            m->state = space_->allocState();
+            sampler_->sampleUniformNear(m->state, near->state, spread);
+            motions_.push_back(std::move(m));
+            return motions_.back().get();
+        }
+        Motion *copy(const Motion *of)
+        {
+            auto m = std::make_unique<Motion>();
+            m->state = space_->cloneState(of->state);
+            motions_.push_back(std::move(m));
+            return motions_.back().get();
+        }
+
+    private:
+        ob::StateSpacePtr space_;
+        ob::StateSamplerPtr sampler_;
+        std::vector<std::unique_ptr<Motion>> motions_;
+    };
+
+    using Distance = std::function<double(Motion *const &, Motion *const &)>;
+
+    ::testing::AssertionResult sameDistances(const std::vector<Motion *> &got, const std::vector<Motion *> &want,
+                                             Motion *query, const Distance &d)
+    {
+        if (got.size() != want.size())
+            return ::testing::AssertionFailure() << "sizes " << got.size() << " vs brute force " << want.size();
+        for (std::size_t i = 0; i < got.size(); ++i)
+        {
+            const double a = d(got[i], query), b = d(want[i], query);
+            if (!(a == b))
+                return ::testing::AssertionFailure()
+                       << "rank " << i << ": distance " << a << " vs brute force " << b << " (of " << got.size() << ")";
+        }
+        return ::testing::AssertionSuccess();
+    }
+
+    /// Every query type against NearestNeighborsLinear, for one tree and distance function.
+    void compareWithLinear(const NamedSpace &ns, const Distance &d, std::mt19937_64 &rng, std::size_t treeSize,
+                           std::size_t queries, double clusterFraction)
+    {
+        Tree tree(ns.space);
+        SteeringNearestNeighbors<Motion *> nn(ns.space);
+        ompl::NearestNeighborsLinear<Motion *> linear;
+        nn.setDistanceFunction(d);
+        linear.setDistanceFunction(d);
+        ASSERT_EQ(nn.bound().valid, ns.expectBound) << ns.name;
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        std::vector<Motion *> added;
+        for (std::size_t i = 0; i < treeSize; ++i)
+        {
+            Motion *m = added.empty() || u(rng) > clusterFraction ? tree.uniform()
+                                                                  : tree.near(added[rng() % added.size()], 0.05);
+            nn.add(m);
+            linear.add(m);
+            added.push_back(m);
+        }
+        ASSERT_EQ(nn.size(), treeSize);
+        std::vector<Motion *> a, b;
+        for (std::size_t q = 0; q < queries; ++q)
+        {
+            Motion *query = q % 4 == 0 ? tree.near(added[rng() % added.size()], 0.02)
+                                       : (q % 4 == 1 ? tree.copy(added[rng() % added.size()]) : tree.uniform());
+            EXPECT_EQ(d(nn.nearest(query), query), d(linear.nearest(query), query)) << ns.name << " query " << q;
+            for (std::size_t k : {std::size_t(1), std::size_t(7), std::size_t(40), treeSize + 3})
+            {
+                nn.nearestK(query, k, a);
+                linear.nearestK(query, k, b);
+                ASSERT_TRUE(sameDistances(a, b, query, d)) << ns.name << " nearestK k=" << k << " query " << q;
+            }
+            // Radii around the 1st, 10th and 50th neighbour's distance, and 0.
+            linear.nearestK(query, 50, b);
+            for (double r : {0.0, d(b[0], query), d(b[std::min<std::size_t>(9, b.size() - 1)], query),
+                             d(b.back(), query) * 1.0001})
+            {
+                nn.nearestR(query, r, a);
+                linear.nearestR(query, r, b);
+                std::sort(b.begin(), b.end(), [&](Motion *x, Motion *y) { return d(x, query) < d(y, query); });
+                ASSERT_TRUE(sameDistances(a, b, query, d)) << ns.name << " nearestR r=" << r << " query " << q;
+                for (Motion *m : a)
+                    ASSERT_LE(d(m, query), r);
+            }
+        }
+        if (ns.expectBound && treeSize >= 64)
+        {
+            // The point of the structure: most candidates are pruned without a solve.
+            EXPECT_LT(nn.distanceEvaluations(), nn.candidatesConsidered()) << ns.name;
+        }
+    }
+}  // namespace
+
+TEST(SteeringNearestNeighbors, MatchesBruteForceBothArgumentOrders)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const std::uint64_t seed = kinosteer::test::seed(20261218);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+    std::mt19937_64 rng(seed);
+    for (const NamedSpace &ns : spaces())
+    {
+        SCOPED_TRACE(ns.name);
+        const ob::StateSpace *s = ns.space.get();
+        const Distance forward = [s](Motion *const &a, Motion *const &b) { return s->distance(a->state, b->state); };
+        const Distance backward = [s](Motion *const &a, Motion *const &b) { return s->distance(b->state, a->state); };
+        const std::size_t n = kinosteer::test::scaled(600);
+        compareWithLinear(ns, forward, rng, n, kinosteer::test::scaled(25), 0.3);
+        compareWithLinear(ns, backward, rng, n, kinosteer::test::scaled(25), 0.3);
+        // A clustered tree (most states within 5 cm of another) and a tiny one (below the grid's threshold).
+        compareWithLinear(ns, forward, rng, n, kinosteer::test::scaled(10), 0.9);
+        compareWithLinear(ns, backward, rng, 12, kinosteer::test::scaled(10), 0.0);
+    }
+}
+
+// OMPL's tests/datastructures/nearestneighbors.cpp pattern: every element is its own nearest
+// neighbour, nearestK/nearestR agree with a linear scan, remove and list keep the contents.
+TEST(SteeringNearestNeighbors, OmplNearestNeighborsPattern)
+{
+    const std::uint64_t seed = kinosteer::test::seed(7);
+    ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+    auto space = se2(std::make_shared<kinosteer::ReedsSheppStateSpace>(1.0));
+    const ob::StateSpace *s = space.get();
+    Tree tree(space);
+    SteeringNearestNeighbors<Motion *> nn(space);
+    nn.setDistanceFunction([s](Motion *const &a, Motion *const &b) { return s->distance(a->state, b->state); });
+    EXPECT_TRUE(nn.reportsSortedResults());
+    EXPECT_THROW(nn.nearest(tree.uniform()), ompl::Exception);
+    std::vector<Motion *> states;
+    const std::size_t n = 300;
+    for (std::size_t i = 0; i < n; ++i)
+        states.push_back(tree.uniform());
+    nn.add(states);  // the vector overload
+    EXPECT_EQ(nn.size(), n);
+    for (Motion *m : states)
+    {
+        EXPECT_EQ(nn.nearest(m), m);
+        std::vector<Motion *> nbh;
+        nn.nearestK(m, 1, nbh);
+        ASSERT_EQ(nbh.size(), 1u);
+        EXPECT_EQ(nbh[0], m);
+        nn.nearestR(m, 0.0, nbh);
+        ASSERT_EQ(nbh.size(), 1u);
+        EXPECT_EQ(nbh[0], m);
+    }
+    // Remove every other element: the rest is still found, the removed are not.
+    for (std::size_t i = 0; i < n; i += 2)
+        EXPECT_TRUE(nn.remove(states[i]));
+    EXPECT_FALSE(nn.remove(states[0]));
+    EXPECT_EQ(nn.size(), n / 2);
+    std::vector<Motion *> listed;
+    nn.list(listed);
+    EXPECT_EQ(listed.size(), n / 2);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const bool present = std::find(listed.begin(), listed.end(), states[i]) != listed.end();
+        EXPECT_EQ(present, i % 2 == 1) << i;
+        if (i % 2 == 1)
+            EXPECT_EQ(nn.nearest(states[i]), states[i]);
+        else
+            EXPECT_NE(nn.nearest(states[i]), states[i]);
+    }
+    nn.clear();
+    EXPECT_EQ(nn.size(), 0u);
+    EXPECT_THROW(nn.nearest(states[1]), ompl::Exception);
+}
+
+// Elements that are states (no Motion) use the state itself; other element types need a
+// state function and scan linearly without one.
+TEST(SteeringNearestNeighbors, StateFunctions)
+{
+    auto space = se2(std::make_shared<kinosteer::DubinsStateSpace>(1.0));
+    const ob::StateSpace *s = space.get();
+    ob::StateSamplerPtr sampler = space->allocStateSampler();
+    std::vector<ob::State *> states(200);
+    for (auto &st : states)
+    {
+        st = space->allocState();
+        sampler->sampleUniform(st);
+    }
+    SteeringNearestNeighbors<const ob::State *> direct(space);
+    direct.setDistanceFunction([s](const ob::State *const &a, const ob::State *const &b) { return s->distance(a, b); });
+    EXPECT_TRUE(direct.prunes());
+
+    // Indices into the vector, like PRM's graph vertices.
+    SteeringNearestNeighbors<std::size_t> indexed(space);
+    indexed.setDistanceFunction(
+        [&](const std::size_t &a, const std::size_t &b) { return s->distance(states[a], states[b]); });
+    EXPECT_FALSE(indexed.prunes());  // no state function yet: exact linear scan
+    for (std::size_t i = 0; i + 1 < states.size(); ++i)
+    {
+        direct.add(states[i]);
+        indexed.add(i);
+    }
+    const std::size_t q = states.size() - 1;
+    const std::size_t linearAnswer = indexed.nearest(q);
+    indexed.setStateFunction([&](const std::size_t &i) { return static_cast<const ob::State *>(states[i]); });
+    EXPECT_TRUE(indexed.prunes());
+    EXPECT_EQ(indexed.nearest(q), linearAnswer);
+    EXPECT_EQ(direct.nearest(states[q]), states[linearAnswer]);
+    for (auto *st : states)
+        space->freeState(st);
+}
+
+// A distance function below the bound (not the space's distance) is detected on the first
+// solved candidate below its bound; from then on the container scans linearly, still exact.
+TEST(SteeringNearestNeighbors, DistanceBelowTheBoundFallsBackToLinearScan)
+{
+    ompl::RNG::setSeed(3);
+    auto space = se2(std::make_shared<kinosteer::ReedsSheppStateSpace>(1.0));
+    const ob::StateSpace *s = space.get();
+    Tree tree(space);
+    SteeringNearestNeighbors<Motion *> nn(space);
+    ompl::NearestNeighborsLinear<Motion *> linear;
+    const auto tenth = [s](Motion *const &a, Motion *const &b) { return 0.1 * s->distance(a->state, b->state); };
+    nn.setDistanceFunction(tenth);
+    linear.setDistanceFunction(tenth);
+    for (int i = 0; i < 500; ++i)
+    {
+        Motion *m = tree.uniform();
+        nn.add(m);
+        linear.add(m);
+    }
+    const auto level = ompl::msg::getLogLevel();
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // the one warning
+    for (int q = 0; q < 20; ++q)
+    {
+        Motion *query = tree.uniform();
+        EXPECT_EQ(nn.nearest(query), linear.nearest(query));
+    }
+    ompl::msg::setLogLevel(level);
+    EXPECT_FALSE(nn.prunes());
+}
+
+// The planner hook: a default-constructed container takes the space of the scope, and RRT*
+// plans with it (the same tree as with a linear scan for the same seed: exact neighbours).
+TEST(SteeringNearestNeighbors, PlannerHookGivesTheSameTreeAsALinearScan)
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto run = [](bool ours) {  // ours: SteeringNearestNeighbors; else OMPL's NearestNeighborsLinear
+        ompl::RNG::setSeed(11);
+        auto space = se2(std::make_shared<kinosteer::DubinsStateSpace>(1.0));
+        ompl::geometric::SimpleSetup ss(space);
+        ss.setStateValidityChecker([](const ob::State *st) {
+            const auto *p = st->as<ob::SE2StateSpace::StateType>();
+            return std::hypot(p->getX(), p->getY()) > 2.0;  // a round pillar at the origin
+        });
+        ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+        start->setXY(-6.0, 0.0);
+        start->setYaw(0.0);
+        goal->setXY(6.0, 0.0);
+        goal->setYaw(0.0);
+        ss.setStartAndGoalStates(start, goal, 0.1);
+        auto rrt = std::make_shared<ompl::geometric::RRTstar>(ss.getSpaceInformation());
+        if (ours)
+            kinosteer::useSteeringNearestNeighbors(*rrt);
+        else
+            rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+        ss.setPlanner(rrt);
+        ss.setup();
+        ob::PlannerTerminationCondition ptc([&] { return rrt->numIterations() >= 1500; });
+        const bool solved = static_cast<bool>(ss.solve(ptc));
+        ob::PlannerData data(ss.getSpaceInformation());
+        rrt->getPlannerData(data);
+        return std::make_pair(solved ? ss.getSolutionPath().length() : -1.0, data.numVertices());
+    };
+    const auto ours = run(true);
+    const auto reference = run(false);
+    EXPECT_GT(ours.first, 0.0);
+    EXPECT_EQ(ours.second, reference.second);
+    EXPECT_DOUBLE_EQ(ours.first, reference.first);
+    // Without a scope a default-constructed container has no space and scans linearly.
+    SteeringNearestNeighbors<Motion *> bare;
+    EXPECT_FALSE(bare.bound().valid);
+    {
+        auto space = se2(std::make_shared<kinosteer::DubinsStateSpace>(1.0));
+        kinosteer::SteeringNearestNeighborsScope scope(space);
+        SteeringNearestNeighbors<Motion *> scoped;
+        EXPECT_TRUE(scoped.bound().valid);
+    }
+    SteeringNearestNeighbors<Motion *> after;
+    EXPECT_FALSE(after.bound().valid);
+}
