@@ -196,7 +196,7 @@ namespace kinosteer::harness
             s.name = p.name;
             auto m = p.common.find("steer mode");
             s.mode = m == p.common.end() ? "" : m->second;
-            std::vector<double> cusps, solvedTimes;
+            std::vector<double> cusps;
             const long ti = progressIndex(p, "time REAL"), ci = progressIndex(p, "best cost REAL");
             for (std::size_t r = 0; r < p.runs.size(); ++r)
             {
@@ -209,7 +209,7 @@ namespace kinosteer::harness
                 {
                     ++s.solved;
                     const double time = num(run, "time REAL");
-                    solvedTimes.push_back(time);
+                    s.solvedTimes.push_back(time);
                     s.solvedLengths.push_back(num(run, "path length REAL"));
                     double first = time;
                     if (r < p.progress.size())
@@ -246,7 +246,7 @@ namespace kinosteer::harness
                         cusps.push_back(num(run, "cusps INTEGER"));
                 }
             }
-            s.medianTime = median(solvedTimes);
+            s.medianTime = median(s.solvedTimes);
             s.medianLength = median(s.solvedLengths);
             s.medianGoalDistance = median(s.goalDistances);
             s.medianCusps = median(cusps);
@@ -974,7 +974,7 @@ namespace kinosteer::harness
                     return r;
                 r.time = s->medianTime / base->medianTime;
                 r.length = s->medianLength / base->medianLength;
-                r.timeBeyond = differsBeyondSpread(s->firstSolutionTimes, base->firstSolutionTimes);
+                r.timeBeyond = differsBeyondSpread(s->solvedTimes, base->solvedTimes);
                 r.lengthBeyond = differsBeyondSpread(s->solvedLengths, base->solvedLengths);
                 return r;
             };
@@ -1060,7 +1060,7 @@ namespace kinosteer::harness
             const std::size_t cols = inputs.size() > 1 ? 6 : 4;
             h << "<h2>Planners</h2><p class='note'>× columns: median time and length relative to the first log ("
               << esc(inputs[0].label) << "); <span class='beyond'>bold red</span>: the interquartile ranges of the "
-                 "two logs' runs (first-solution times, solved lengths) are disjoint, a difference beyond the "
+                 "two logs' solved runs (their times, their lengths) are disjoint, a difference beyond the "
                  "run-to-run spread.</p><table id='comparison'><tr><th rowspan='2'>planner</th><th rowspan='2'>mode</th>";
             for (std::size_t i = 0; i < inputs.size(); ++i)
                 h << "<th colspan='" << (i ? cols : 4) << "'>" << esc(inputs[i].label) << "</th>";

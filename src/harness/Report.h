@@ -39,7 +39,7 @@ namespace kinosteer::harness
         double medianTime{0.0}, medianLength{0.0}, medianGoalDistance{0.0}, bestLength{0.0};
         double medianCusps{0.0};
         std::vector<double> times, lengths, goalDistances;  ///< of the runs that produced a path
-        std::vector<double> solvedLengths;                  ///< of the solved runs
+        std::vector<double> solvedTimes, solvedLengths;     ///< of the solved runs
         /// Time to first solution of each solved run: the first progress sample time with a
         /// finite best cost when the run has one and it is earlier than "time REAL", else
         /// "time REAL" (so an upper bound within the progress sampling interval).
