@@ -10,11 +10,14 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
 #include <string>
 
 #include "harness/BenchmarkRunner.h"
+#include "harness/LogMerge.h"
 #include "harness/Planners.h"
 #include "harness/PluginLoader.h"
 #include "harness/Report.h"
@@ -33,7 +36,8 @@ namespace
         "       kinosteer_benchmark --help | --version\n"
         "Runs every [planner] of CONFIG in the sampled and analytical connection modes and writes\n"
         "DIR/<name>.log (OMPL benchmark log), DIR/<name>.paths (the world and best paths, for\n"
-        "kinosteer_report), DIR/report.html and DIR/summary.json.\n"
+        "kinosteer_report), DIR/report.html and DIR/summary.json. A shard (--shard K/N) writes only\n"
+        "DIR/<name>.shardKofN.log and .paths: kinosteer_report --merge makes the report of all shards.\n"
         "--check validates the config completely (keys, system, planners, world, start, goal) and runs nothing.\n"
         "--strict makes a planner name OMPL.app does not know an error (it is skipped with a warning otherwise).\n"
         "[benchmark] output is relative to the config's folder (as in OMPL.app); --output to the working directory.\n"
@@ -222,6 +226,12 @@ int main(int argc, char **argv)
                 output = (std::filesystem::path(cfg.directory()) / fromConfig).lexically_normal().string();
         }
         BenchmarkResult result = runBenchmark(cfg, opt);
+        // The config's identity, so that kinosteer_report --merge refuses shards of other configs.
+        {
+            std::ifstream in(config, std::ios::binary);
+            const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+            result.experiment.properties[kConfigHashProperty] = configHash(text);
+        }
         for (const auto &w : result.warnings)
             std::cerr << "kinosteer_benchmark: warning: " << w << "\n";
         if (opt.checkOnly)
@@ -243,7 +253,10 @@ int main(int argc, char **argv)
         const std::string drawing = drawingPathFor(log);
         writeDrawingFile(drawing, DrawingSidecar{result.drawing, result.paths, result.warnings});
         writeConsoleFile(consolePathFor(log), result.console);  // each run's OMPL messages
-        const std::string report = writeReport(output, cfg, result);
+        // A shard writes only files named for it: report.html and summary.json are the whole
+        // experiment's, written by kinosteer_report --merge from all the shard logs.
+        const bool sharded = opt.shardCount > 1;
+        const std::string report = sharded ? std::string() : writeReport(output, cfg, result);
         for (const SavedPath &p : result.savedPaths)
         {
             std::string planner = p.planner;
@@ -253,8 +266,13 @@ int main(int argc, char **argv)
         }
         if (!result.savedPaths.empty())
             std::cout << "paths:   " << result.savedPaths.size() << " in " << output << "\n";
-        std::cout << "log:     " << log << "\ndrawing: " << drawing << "\nreport:  " << report
-                  << "\nsummary: " << output << "/summary.json\n";
+        std::cout << "log:     " << log << "\ndrawing: " << drawing << "\n";
+        if (sharded)
+            std::cout << "report:  none for a shard; when all " << opt.shardCount
+                      << " have run: kinosteer_report --merge " << output << "/" << name << ".shard*of"
+                      << opt.shardCount << ".log\n";
+        else
+            std::cout << "report:  " << report << "\nsummary: " << output << "/summary.json\n";
         if (result.plannerTime > 0.0)
             std::cout << "time:    planners " << std::fixed << std::setprecision(2) << result.plannerTime
                       << " s, runs " << result.runWallTime << " s, of which tree sizes (getPlannerData) "

@@ -6,10 +6,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "harness/BenchmarkLogReader.h"
+#include "harness/LogMerge.h"
 #include "harness/Report.h"
 #include "CommandLine.h"
 
@@ -23,19 +25,95 @@ namespace
         "kinosteer_benchmark. One log: its report (the world is drawn from LOG's sidecar\n"
         "STEM.paths when present). Several logs: a comparison, one column group per log, labelled\n"
         "by the log file names. DIR defaults to the log's directory for one log and to\n"
-        "./kinosteer-comparison for several.\n";
+        "./kinosteer-comparison for several.\n"
+        "       kinosteer_report --merge SHARD.log... [--output DIR]\n"
+        "Merges the logs of all N shards of one experiment (kinosteer_benchmark --shard K/N, any\n"
+        "order) into DIR/<name>.log, DIR/<name>.paths, DIR/report.html and DIR/summary.json: what\n"
+        "the unsharded run writes, apart from timings. Shards of different experiments or configs,\n"
+        "repeated or missing shards are refused. DIR defaults to the first log's directory.\n";
 
     [[noreturn]] void usage(const std::string &msg)
     {
         std::cerr << "kinosteer_report: " << msg << "\n\n" << kUsage;
         std::exit(kinosteer::tools::kUsageExitCode);
     }
+
+    /// The directory part of @p path, "." when it has none.
+    std::string folderOf(const std::string &path)
+    {
+        const std::string dir = std::filesystem::path(path).parent_path().string();
+        return dir.empty() ? "." : dir;
+    }
+
+    /// --merge: all shards read and checked, the merged log, sidecar and report rendered, and
+    /// only then written (bad input leaves no output).
+    int merge(const std::vector<std::string> &logs, std::string output)
+    {
+        try
+        {
+            std::vector<ShardInput> shards;
+            for (const auto &log : logs)
+            {
+                ReportInput in = readReportInput(log);
+                if (!in.hasDrawing)
+                    throw MergeError(log + ": no drawing sidecar " + drawingPathFor(log) +
+                                     " beside it (the merge needs every shard's)");
+                shards.push_back({log, std::move(in.experiment), std::move(in.sidecar)});
+            }
+            const MergedShards merged = mergeShards(shards);
+            if (output.empty())
+                output = folderOf(logs.front());
+            const std::string log = output + "/" + merged.experiment.name + ".log";
+            for (const auto &in : logs)
+            {
+                std::error_code ec;
+                if (std::filesystem::equivalent(in, log, ec))
+                    throw MergeError("the merged log " + log + " would overwrite the shard log " + in);
+            }
+            // The report is rendered from the log text as it is written, exactly as
+            // `kinosteer_report DIR/<name>.log` would rebuild it.
+            std::ostringstream logText, drawingText;
+            writeLog(logText, merged.experiment);
+            writeDrawing(drawingText, merged.sidecar);
+            ReportInput input;
+            input.log = log;
+            input.label = merged.experiment.name;
+            std::istringstream logIn(logText.str()), drawingIn(drawingText.str());
+            input.experiment = readLog(logIn, log);
+            input.config = input.experiment.properties.count("config STRING") != 0
+                               ? input.experiment.properties.at("config STRING")
+                               : std::string();
+            input.sidecar = readDrawing(drawingIn, drawingPathFor(log));
+            input.hasDrawing = true;
+            const ReportFiles files = renderReport({input});
+
+            std::error_code ec;
+            std::filesystem::create_directories(output, ec);
+            if (ec)
+                throw std::runtime_error("cannot create output directory " + output + ": " + ec.message());
+            writeFileAtomically(log, logText.str());
+            writeFileAtomically(drawingPathFor(log), drawingText.str());
+            const std::string report = writeReportFiles(output, files);
+            std::cout << "merged:  " << logs.size() << " shards, " << merged.experiment.planners.size()
+                      << " planners × " << merged.experiment.runCount << " runs\nlog:     " << log
+                      << "\ndrawing: " << drawingPathFor(log) << "\nreport:  " << report << "\nsummary: " << output
+                      << "/summary.json\n";
+            return 0;
+        }
+        catch (const std::exception &e)
+        {
+            std::cerr << "kinosteer_report: error: " << e.what() << "\n";
+            return 1;
+        }
+    }
 }  // namespace
 
 int main(int argc, char **argv)
 {
     kinosteer::tools::CommandLine line("kinosteer_report");
-    line.option("output", "DIR", "where report.html and summary.json go").positionals();
+    line.option("output", "DIR", "where report.html and summary.json go")
+        .flag("merge", "merge the shard logs of one experiment into one log, sidecar and report")
+        .positionals();
     kinosteer::tools::ParsedCommandLine args;
     try
     {
@@ -59,6 +137,8 @@ int main(int argc, char **argv)
     std::string output = args.get("output", "");
     if (logs.empty())
         usage("no benchmark log given");
+    if (args.has("merge"))
+        return merge(logs, output);
     try
     {
         // Everything is read and rendered before anything is written: bad input leaves no output.

@@ -1,0 +1,284 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Shard logs of one experiment → the log and sidecar of the unsharded run (see LogMerge.h).
+
+#include "harness/LogMerge.h"
+
+#include <algorithm>
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "detail/Parse.h"
+#include "harness/ResultCollector.h"
+#include "harness/RunSupport.h"
+
+namespace kinosteer::harness
+{
+    const char *const kConfigHashProperty = "config hash STRING";
+
+    std::string configHash(const std::string &text)
+    {
+        std::uint64_t h = 14695981039346656037ull;  // the FNV-1a 64 offset basis
+        for (char c : text)
+            h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "fnv1a64:%016" PRIx64, h);
+        return buf;
+    }
+
+    namespace
+    {
+        const char *const kShard = "shard STRING";
+        const char *const kOverhead = "harness overhead REAL";
+        const char *const kDataTime = "planner data time REAL";
+
+        /// Properties that differ between shards of one experiment (timings, the shard).
+        bool perShard(const std::string &key) { return key == kShard || key == kOverhead || key == kDataTime; }
+
+        std::string value(const std::map<std::string, std::string> &m, const std::string &key)
+        {
+            const auto it = m.find(key);
+            return it == m.end() ? std::string() : it->second;
+        }
+
+        double number(const std::string &text)
+        {
+            double v = 0.0;
+            return kinosteer::parseDouble(text, v) == kinosteer::ParsedNumber::Ok ? v : 0.0;
+        }
+
+        /// "A and B are not shards of one experiment: WHAT is X in A but Y in B".
+        [[noreturn]] void differ(const ShardInput &a, const ShardInput &b, const std::string &what,
+                                 const std::string &x, const std::string &y)
+        {
+            throw MergeError(a.log + " and " + b.log + " are not shards of one experiment: " + what + " is '" + x +
+                             "' in " + a.log + " but '" + y + "' in " + b.log);
+        }
+
+        /// Everything that must agree between two shards of one experiment and config.
+        void checkSameExperiment(const ShardInput &a, const ShardInput &b)
+        {
+            const Experiment &x = a.experiment, &y = b.experiment;
+            if (x.name != y.name)
+                differ(a, b, "the experiment name", x.name, y.name);
+            if (x.omplVersion != y.omplVersion)
+                differ(a, b, "the OMPL version", x.omplVersion, y.omplVersion);
+            if (x.seed != y.seed)
+                differ(a, b, "the seed", std::to_string(x.seed), std::to_string(y.seed));
+            if (x.timeLimit != y.timeLimit)
+                differ(a, b, "the time limit", fmt(x.timeLimit), fmt(y.timeLimit));
+            if (x.memoryLimit != y.memoryLimit)
+                differ(a, b, "the memory limit", fmt(x.memoryLimit), fmt(y.memoryLimit));
+            if (x.runCount != y.runCount)
+                differ(a, b, "the run count", std::to_string(x.runCount), std::to_string(y.runCount));
+            std::set<std::string> keys;
+            for (const auto &[k, v] : x.properties)
+                keys.insert(k);
+            for (const auto &[k, v] : y.properties)
+                keys.insert(k);
+            // With the config's hash in both, its path may differ (a shard started from another
+            // folder); the hash tells whether it is the same config.
+            const bool hashed = x.properties.count(kConfigHashProperty) && y.properties.count(kConfigHashProperty);
+            for (const auto &k : keys)
+            {
+                if (perShard(k) || (hashed && k == "config STRING"))
+                    continue;
+                const bool inX = x.properties.count(k) != 0, inY = y.properties.count(k) != 0;
+                if (!inX || !inY || x.properties.at(k) != y.properties.at(k))
+                    differ(a, b, "property '" + k + "'", inX ? x.properties.at(k) : "(absent)",
+                           inY ? y.properties.at(k) : "(absent)");
+            }
+            auto names = [](const Experiment &e) {
+                std::string s;
+                for (const auto &p : e.planners)
+                    s += (s.empty() ? "" : ", ") + p.name;
+                return s;
+            };
+            if (names(x) != names(y))
+                differ(a, b, "the planner list", names(x), names(y));
+            for (std::size_t v = 0; v < x.planners.size(); ++v)
+            {
+                std::string px, py;
+                for (const auto &p : x.planners[v].progressProperties)
+                    px += (px.empty() ? "" : ", ") + p;
+                for (const auto &p : y.planners[v].progressProperties)
+                    py += (py.empty() ? "" : ", ") + p;
+                if (px != py)
+                    differ(a, b, "the progress properties of " + x.planners[v].name, px, py);
+            }
+        }
+
+        std::string shardText(unsigned int k, unsigned int n) { return std::to_string(k) + "/" + std::to_string(n); }
+    }  // namespace
+
+    ShardId shardOf(const Experiment &e, const std::string &log)
+    {
+        const auto it = e.properties.find(kShard);
+        if (it == e.properties.end())
+            throw MergeError(log + ": no experiment property '" + std::string(kShard) +
+                             "' (not a log of kinosteer_benchmark)");
+        const std::string &s = it->second;
+        const auto slash = s.find('/');
+        long k = -1, n = -1;
+        if (slash == std::string::npos || !kinosteer::parseInteger(s.substr(0, slash), k) ||
+            !kinosteer::parseInteger(s.substr(slash + 1), n) || k < 0 || n < 1 || k >= n)
+            throw MergeError(log + ": experiment property '" + std::string(kShard) + "' is '" + s +
+                             "', expected K/N with 0 <= K < N");
+        return {static_cast<unsigned int>(k), static_cast<unsigned int>(n)};
+    }
+
+    MergedShards mergeShards(const std::vector<ShardInput> &shards)
+    {
+        if (shards.empty())
+            throw MergeError("no shard logs to merge");
+        // Which shard is which; every shard of the same N, each exactly once.
+        std::vector<ShardId> ids;
+        for (const auto &s : shards)
+            ids.push_back(shardOf(s.experiment, s.log));
+        const unsigned int n = ids.front().count;
+        for (std::size_t i = 0; i < shards.size(); ++i)
+        {
+            if (ids[i].count == 1)
+                throw MergeError(shards[i].log + " is not a shard (shard 0/1): there is nothing to merge");
+            if (ids[i].count != n)
+                differ(shards.front(), shards[i], "the shard count", std::to_string(n), std::to_string(ids[i].count));
+        }
+        std::vector<const ShardInput *> byIndex(n, nullptr);
+        for (std::size_t i = 0; i < shards.size(); ++i)
+        {
+            const ShardInput *&slot = byIndex[ids[i].index];
+            if (slot)
+                throw MergeError("shard " + shardText(ids[i].index, n) + " is given twice: " + slot->log + " and " +
+                                 shards[i].log);
+            slot = &shards[i];
+        }
+        std::string missing;
+        for (unsigned int k = 0; k < n; ++k)
+            if (!byIndex[k])
+                missing += " " + shardText(k, n);
+        if (!missing.empty())
+            throw MergeError("shards missing:" + missing + " (given " + std::to_string(shards.size()) + " of " +
+                             std::to_string(n) + ")");
+        const ShardInput &first = *byIndex[0];
+        for (unsigned int k = 1; k < n; ++k)
+            checkSameExperiment(first, *byIndex[k]);
+
+        // Each shard's runs are its run indices in order: check them by their seeds.
+        const Experiment &e0 = first.experiment;
+        const std::size_t planners = e0.planners.size();
+        const unsigned int runCount = e0.runCount;
+        // owner[v][r]: the shard holding run r of planner v, and its place there.
+        std::vector<std::vector<std::pair<unsigned int, std::size_t>>> owner(planners);
+        for (std::size_t v = 0; v < planners; ++v)
+        {
+            const std::string &label = e0.planners[v].name;
+            std::vector<std::size_t> next(n, 0);
+            for (unsigned int r = 0; r < runCount; ++r)
+            {
+                const auto k = static_cast<unsigned int>((v * runCount + r) % n);
+                const ShardInput &s = *byIndex[k];
+                const PlannerRecord &p = s.experiment.planners[v];
+                const std::size_t at = next[k]++;
+                if (at >= p.runs.size())
+                    throw MergeError(s.log + ": planner " + label + " holds " + std::to_string(p.runs.size()) +
+                                     " runs, shard " + shardText(k, n) + " of " + std::to_string(runCount) +
+                                     " runs per planner holds more (run " + std::to_string(r) + " is missing)");
+                const std::string expected = std::to_string(runSeed(e0.seed, label, r));
+                const std::string seed = value(p.runs[at], "seed INTEGER");
+                if (seed != expected)
+                    throw MergeError(s.log + ": planner " + label + " run " + std::to_string(at + 1) + " of the shard has seed '" +
+                                     seed + "', but run " + std::to_string(r) + " of the experiment, which shard " +
+                                     shardText(k, n) + " holds there, has seed " + expected);
+                owner[v].emplace_back(k, at);
+            }
+            for (unsigned int k = 0; k < n; ++k)
+                if (byIndex[k]->experiment.planners[v].runs.size() != next[k] ||
+                    byIndex[k]->experiment.planners[v].progress.size() != next[k])
+                    throw MergeError(byIndex[k]->log + ": planner " + label + " holds " +
+                                     std::to_string(byIndex[k]->experiment.planners[v].runs.size()) + " runs, shard " +
+                                     shardText(k, n) + " of " + std::to_string(runCount) +
+                                     " runs per planner holds " + std::to_string(next[k]));
+        }
+
+        MergedShards out;
+        Experiment &m = out.experiment;
+        m = e0;
+        m.properties[kShard] = "0/1";
+        m.totalTime = 0.0;
+        double dataTime = 0.0, overheadWeighted = 0.0, solveTime = 0.0;
+        bool anyOverhead = false, anyDataTime = false;
+        for (const ShardInput *s : byIndex)
+        {
+            const Experiment &e = s->experiment;
+            m.totalTime += e.totalTime;
+            m.startTime = std::min(m.startTime, e.startTime);
+            if (e.properties.count(kDataTime))
+            {
+                anyDataTime = true;
+                dataTime += number(e.properties.at(kDataTime));
+            }
+            // The shard's overhead is (wall − solve − data) / solve; weighted by its solve time
+            // (Σ of its completed runs' times) the sum is the unsharded definition's numerator.
+            double solve = 0.0;
+            for (const auto &p : e.planners)
+                for (const auto &run : p.runs)
+                    if (value(run, "crashed BOOLEAN") != "1")
+                        solve += number(value(run, "time REAL"));
+            if (e.properties.count(kOverhead))
+            {
+                anyOverhead = true;
+                overheadWeighted += number(e.properties.at(kOverhead)) * solve;
+                solveTime += solve;
+            }
+        }
+        m.properties.erase(kOverhead);
+        m.properties.erase(kDataTime);
+        if (anyOverhead && solveTime > 0.0)
+            m.properties[kOverhead] = fmt(overheadWeighted / solveTime);
+        if (anyDataTime)
+            m.properties[kDataTime] = fmt(dataTime);
+
+        for (std::size_t v = 0; v < planners; ++v)
+        {
+            PlannerRecord &rec = m.planners[v];
+            rec.runs.clear();
+            rec.progress.clear();
+            bool haveCommon = false;
+            for (const auto &[k, at] : owner[v])
+            {
+                const PlannerRecord &p = byIndex[k]->experiment.planners[v];
+                rec.runs.push_back(p.runs[at]);
+                rec.progress.push_back(p.progress[at]);
+                // The parameters an unsharded run records: those its first completed run reported,
+                // which is what the shard holding that run recorded.
+                if (!haveCommon && value(p.runs[at], "crashed BOOLEAN") == "0")
+                {
+                    rec.common = p.common;
+                    haveCommon = true;
+                }
+            }
+        }
+
+        // The sidecar: shard 0's world, every shard's warnings once, each planner's best path.
+        out.sidecar.drawing = first.sidecar.drawing;
+        std::set<std::string> seen;
+        for (const ShardInput *s : byIndex)
+            for (const auto &w : s->sidecar.warnings)
+                if (seen.insert(w).second)
+                    out.sidecar.warnings.push_back(w);
+        for (const auto &p : e0.planners)
+        {
+            const RunPath *best = nullptr;
+            for (const ShardInput *s : byIndex)
+                for (const auto &path : s->sidecar.paths)
+                    if (path.planner == p.name && path.solved &&
+                        (!best || path.length < best->length || (path.length == best->length && path.run < best->run)))
+                        best = &path;
+            if (best)
+                out.sidecar.paths.push_back(*best);
+        }
+        return out;
+    }
+}  // namespace kinosteer::harness

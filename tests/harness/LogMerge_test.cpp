@@ -1,0 +1,281 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Merging shard logs: an experiment cut into N shards the way kinosteer_benchmark --shard K/N
+// cuts it (run i of (planner, run) order in shard i % N) merges back into the experiment,
+// byte for byte in the log apart from the timings, from shards given in any order; the
+// sidecar keeps each planner's shortest path and every warning once; shards of other
+// experiments or configs, repeated, missing or inconsistent shards are refused by name.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <sstream>
+#include <string>
+
+#include "harness/BenchmarkLog.h"
+#include "harness/LogMerge.h"
+#include "harness/ResultCollector.h"
+
+using namespace kinosteer::harness;
+
+namespace
+{
+    const unsigned int kRuns = 5;
+    const char *const kPlanners[] = {"geometric_RRT[analytical]", "control_KPIECE1[sampled]", "control_SST[sampled]"};
+
+    /// An unsharded experiment: 3 planners × 5 runs with their seeds, progress and a crash.
+    Experiment whole()
+    {
+        Experiment e;
+        e.name = "merge";
+        e.omplVersion = "1.5.2";
+        e.host = "node0";
+        e.startTime = "2026-12-18T09:00:00";
+        e.setup = "Kinosteer benchmark\nwarning: refused geometric_PRM[analytical]\n";
+        e.cpuInfo = "cpu\n";
+        e.seed = 7;
+        e.timeLimit = 0.2;
+        e.runCount = kRuns;
+        e.totalTime = 9.0;
+        e.properties["config STRING"] = "x.cfg";
+        e.properties[kConfigHashProperty] = configHash("[problem]\n");
+        e.properties["shard STRING"] = "0/1";
+        e.properties["harness overhead REAL"] = "0.5";
+        e.properties["planner data time REAL"] = "0.25";
+        for (std::size_t v = 0; v < 3; ++v)
+        {
+            PlannerRecord p;
+            p.name = kPlanners[v];
+            p.common["range"] = "3";
+            p.progressProperties = {"time REAL", "best cost REAL"};
+            for (unsigned int r = 0; r < kRuns; ++r)
+            {
+                // Planner 1's run 0 crashed: its parameters are those its run 1 reported.
+                const bool crashed = v == 1 && r == 0;
+                std::map<std::string, std::string> run;
+                run["seed INTEGER"] = std::to_string(runSeed(e.seed, p.name, r));
+                run["time REAL"] = std::to_string(0.1 + 0.01 * r);
+                run["crashed BOOLEAN"] = crashed ? "1" : "0";
+                run["solved BOOLEAN"] = crashed ? "0" : "1";
+                run["path length REAL"] = std::to_string(10 + v * 10 + r);
+                p.runs.push_back(run);
+                p.progress.push_back({{std::to_string(r), std::to_string(v)}});
+            }
+            e.planners.push_back(p);
+        }
+        return e;
+    }
+
+    /// Shard k of n of @p e, as kinosteer_benchmark --shard k/n writes it; its sidecar holds
+    /// its own shortest path per planner and its warnings.
+    ShardInput shard(const Experiment &e, unsigned int k, unsigned int n)
+    {
+        ShardInput s;
+        s.log = "out/merge.shard" + std::to_string(k) + "of" + std::to_string(n) + ".log";
+        s.experiment = e;
+        Experiment &x = s.experiment;
+        x.properties["shard STRING"] = std::to_string(k) + "/" + std::to_string(n);
+        x.properties["harness overhead REAL"] = k % 2 ? "0.25" : "0.75";
+        x.properties["planner data time REAL"] = "0.5";
+        x.host = "node" + std::to_string(k);
+        x.startTime = "2026-12-18T09:00:" + std::string(n - k < 10 ? "0" : "") + std::to_string(n - k);
+        x.totalTime = 1.0 + k;
+        s.sidecar.drawing.bounds = {-1, -2, 3, 4};
+        s.sidecar.warnings = {"refused geometric_PRM[analytical]", "from shard " + std::to_string(k)};
+        for (std::size_t v = 0; v < e.planners.size(); ++v)
+        {
+            PlannerRecord &p = x.planners[v];
+            p.runs.clear();
+            p.progress.clear();
+            p.common.clear();
+            p.common["range"] = "the config's";  // what a shard without a completed run records
+            RunPath best;
+            for (unsigned int r = 0; r < e.runCount; ++r)
+                if ((v * e.runCount + r) % n == k)
+                {
+                    p.runs.push_back(e.planners[v].runs[r]);
+                    p.progress.push_back(e.planners[v].progress[r]);
+                    const bool ok = e.planners[v].runs[r].at("crashed BOOLEAN") == "0";
+                    if (ok && p.common.at("range") == "the config's")
+                        p.common = e.planners[v].common;
+                    const double length = 10.0 + v * 10 + r;
+                    if (ok && (!best.solved || length < best.length))
+                        best = RunPath{p.name, r, true, length, {{double(r), double(v), 0.0}}};
+                }
+            if (best.solved)
+                s.sidecar.paths.push_back(best);
+        }
+        return s;
+    }
+
+    std::vector<ShardInput> shards(const Experiment &e, unsigned int n)
+    {
+        std::vector<ShardInput> out;
+        for (unsigned int k = 0; k < n; ++k)
+            out.push_back(shard(e, k, n));
+        return out;
+    }
+
+    std::string text(const Experiment &e)
+    {
+        std::ostringstream out;
+        writeLog(out, e);
+        return out.str();
+    }
+
+    /// The message mergeShards throws for @p in ("" if it merges).
+    std::string refusal(const std::vector<ShardInput> &in)
+    {
+        try
+        {
+            mergeShards(in);
+        }
+        catch (const MergeError &e)
+        {
+            return e.what();
+        }
+        return "";
+    }
+}  // namespace
+
+TEST(LogMerge, ShardsInAnyOrderMergeIntoTheUnshardedLogApartFromTimings)
+{
+    const Experiment e = whole();
+    for (unsigned int n : {2u, 3u, 4u, 7u, 16u})
+    {
+        std::vector<ShardInput> in = shards(e, n);
+        std::reverse(in.begin(), in.end());
+        std::rotate(in.begin(), in.begin() + 1, in.end());
+        const MergedShards m = mergeShards(in);
+        Experiment expected = e;
+        // The timings: the sum of the shards' totals and data times, the overheads weighted by
+        // solve time, the earliest start; host and CPU are shard 0's.
+        double total = 0.0, weighted = 0.0, solve = 0.0;
+        for (unsigned int k = 0; k < n; ++k)
+        {
+            total += 1.0 + k;
+            double s = 0.0;
+            for (std::size_t v = 0; v < 3; ++v)
+                for (unsigned int r = 0; r < kRuns; ++r)
+                    if ((v * kRuns + r) % n == k && !(v == 1 && r == 0))
+                        s += 0.1 + 0.01 * r;
+            weighted += (k % 2 ? 0.25 : 0.75) * s;
+            solve += s;
+        }
+        EXPECT_DOUBLE_EQ(m.experiment.totalTime, total) << n;
+        EXPECT_NEAR(std::stod(m.experiment.properties.at("harness overhead REAL")), weighted / solve, 1e-9) << n;
+        EXPECT_DOUBLE_EQ(std::stod(m.experiment.properties.at("planner data time REAL")), 0.5 * n) << n;
+        EXPECT_EQ(m.experiment.startTime, "2026-12-18T09:00:01") << n;
+        EXPECT_EQ(m.experiment.host, "node0") << n;
+        EXPECT_EQ(m.experiment.properties.at("shard STRING"), "0/1") << n;
+        expected.totalTime = m.experiment.totalTime;
+        expected.startTime = m.experiment.startTime;
+        expected.properties["harness overhead REAL"] = m.experiment.properties.at("harness overhead REAL");
+        expected.properties["planner data time REAL"] = m.experiment.properties.at("planner data time REAL");
+        EXPECT_EQ(text(m.experiment), text(expected)) << n << " shards";
+
+        // Best paths: run 0 of each planner, but planner 1's (crashed) run 1, in planner order.
+        ASSERT_EQ(m.sidecar.paths.size(), 3u) << n;
+        for (std::size_t v = 0; v < 3; ++v)
+        {
+            EXPECT_EQ(m.sidecar.paths[v].planner, kPlanners[v]);
+            EXPECT_EQ(m.sidecar.paths[v].run, v == 1 ? 1u : 0u);
+            EXPECT_EQ(m.sidecar.paths[v].length, v == 1 ? 21.0 : 10.0 + 10 * v);
+        }
+        ASSERT_EQ(m.sidecar.warnings.size(), n + 1) << n;
+        EXPECT_EQ(m.sidecar.warnings[0], "refused geometric_PRM[analytical]");
+        EXPECT_EQ(m.sidecar.warnings[1], "from shard 0");
+        EXPECT_EQ(m.sidecar.warnings[n], "from shard " + std::to_string(n - 1));
+        EXPECT_EQ(m.sidecar.drawing.bounds[3], 4.0);
+    }
+}
+
+TEST(LogMerge, RepeatedMissingAndUnshardedLogsAreRefused)
+{
+    const Experiment e = whole();
+    std::vector<ShardInput> in = shards(e, 4);
+    std::vector<ShardInput> twice = in;
+    twice[2] = in[1];
+    twice[2].log = "copy/merge.shard1of4.log";
+    EXPECT_EQ(refusal(twice), "shard 1/4 is given twice: out/merge.shard1of4.log and copy/merge.shard1of4.log");
+    std::vector<ShardInput> three(in.begin(), in.begin() + 3);
+    EXPECT_EQ(refusal(three), "shards missing: 3/4 (given 3 of 4)");
+    std::vector<ShardInput> two = {in[3], in[1]};
+    EXPECT_EQ(refusal(two), "shards missing: 0/4 2/4 (given 2 of 4)");
+    ShardInput whole1{"out/merge.log", e, {}};
+    EXPECT_EQ(refusal({whole1}), "out/merge.log is not a shard (shard 0/1): there is nothing to merge");
+    EXPECT_EQ(refusal({}), "no shard logs to merge");
+    std::vector<ShardInput> mixed = {in[0], shard(e, 1, 3)};
+    EXPECT_EQ(refusal(mixed), "out/merge.shard0of4.log and out/merge.shard1of3.log are not shards of one experiment: "
+                              "the shard count is '4' in out/merge.shard0of4.log but '3' in out/merge.shard1of3.log");
+    std::vector<ShardInput> bad = in;
+    bad[2].experiment.properties["shard STRING"] = "2 of 4";
+    EXPECT_EQ(refusal(bad),
+              "out/merge.shard2of4.log: experiment property 'shard STRING' is '2 of 4', expected K/N with 0 <= K < N");
+    bad[2].experiment.properties.erase("shard STRING");
+    EXPECT_NE(refusal(bad).find("out/merge.shard2of4.log: no experiment property 'shard STRING'"), std::string::npos);
+}
+
+TEST(LogMerge, ShardsOfOtherExperimentsOrConfigsAreRefused)
+{
+    const Experiment e = whole();
+    auto withChange = [&](auto change) {
+        std::vector<ShardInput> in = shards(e, 2);
+        change(in[1].experiment);
+        return refusal(in);
+    };
+    const std::string prefix =
+        "out/merge.shard0of2.log and out/merge.shard1of2.log are not shards of one experiment: ";
+    EXPECT_EQ(withChange([](Experiment &x) { x.properties[kConfigHashProperty] = configHash("[problem]\nx = 1\n"); }),
+              prefix + "property 'config hash STRING' is '" + configHash("[problem]\n") +
+                  "' in out/merge.shard0of2.log but '" + configHash("[problem]\nx = 1\n") +
+                  "' in out/merge.shard1of2.log");
+    EXPECT_EQ(withChange([](Experiment &x) { x.properties.erase(kConfigHashProperty); }),
+              prefix + "property 'config hash STRING' is '" + configHash("[problem]\n") +
+                  "' in out/merge.shard0of2.log but '(absent)' in out/merge.shard1of2.log");
+    EXPECT_EQ(withChange([](Experiment &x) { x.name = "other"; }),
+              prefix + "the experiment name is 'merge' in out/merge.shard0of2.log but 'other' in out/merge.shard1of2.log");
+    EXPECT_EQ(withChange([](Experiment &x) { x.seed = 8; }),
+              prefix + "the seed is '7' in out/merge.shard0of2.log but '8' in out/merge.shard1of2.log");
+    EXPECT_EQ(withChange([](Experiment &x) { x.timeLimit = 0.5; }),
+              prefix + "the time limit is '0.2' in out/merge.shard0of2.log but '0.5' in out/merge.shard1of2.log");
+    EXPECT_EQ(withChange([](Experiment &x) { x.runCount = 6; }),
+              prefix + "the run count is '5' in out/merge.shard0of2.log but '6' in out/merge.shard1of2.log");
+    EXPECT_NE(withChange([](Experiment &x) { x.planners.pop_back(); }).find(prefix + "the planner list is"),
+              std::string::npos);
+    // Timings and the host may differ: they merge; so may the config's path when both
+    // shards have the config's hash (but not without it).
+    EXPECT_EQ(withChange([](Experiment &x) { x.host = "elsewhere"; }), "");
+    EXPECT_EQ(withChange([](Experiment &x) { x.properties["config STRING"] = "/abs/x.cfg"; }), "");
+    std::vector<ShardInput> unhashed = shards(e, 2);
+    for (auto &s : unhashed)
+        s.experiment.properties.erase(kConfigHashProperty);
+    unhashed[1].experiment.properties["config STRING"] = "/abs/x.cfg";
+    EXPECT_EQ(refusal(unhashed), prefix + "property 'config STRING' is 'x.cfg' in out/merge.shard0of2.log but "
+                                          "'/abs/x.cfg' in out/merge.shard1of2.log");
+}
+
+TEST(LogMerge, ShardsWhoseRunsAreNotTheirShardsAreRefused)
+{
+    const Experiment e = whole();
+    std::vector<ShardInput> in = shards(e, 2);
+    // Shard 1 holds runs 1, 3 of planner 0; a changed seed is named with the run it should be.
+    in[1].experiment.planners[0].runs[1]["seed INTEGER"] = "12";
+    EXPECT_EQ(refusal(in), "out/merge.shard1of2.log: planner geometric_RRT[analytical] run 2 of the shard has seed '12', "
+                           "but run 3 of the experiment, which shard 1/2 holds there, has seed " +
+                               std::to_string(runSeed(7, "geometric_RRT[analytical]", 3)));
+    in = shards(e, 2);
+    in[0].experiment.planners[2].runs.pop_back();
+    in[0].experiment.planners[2].progress.pop_back();
+    EXPECT_NE(refusal(in).find("out/merge.shard0of2.log: planner control_SST[sampled] holds 2 runs"), std::string::npos);
+    in = shards(e, 2);
+    in[0].experiment.planners[2].runs.push_back(in[0].experiment.planners[2].runs.back());
+    EXPECT_EQ(refusal(in), "out/merge.shard0of2.log: planner control_SST[sampled] holds 4 runs, shard 0/2 of 5 runs "
+                           "per planner holds 3");
+}
+
+TEST(LogMerge, ConfigHashIsFnv1a64OfTheBytes)
+{
+    EXPECT_EQ(configHash(""), "fnv1a64:cbf29ce484222325");
+    EXPECT_EQ(configHash("a"), "fnv1a64:af63dc4c8601ec8c");
+    EXPECT_NE(configHash("[problem]\n"), configHash("[problem] \n"));
+}
