@@ -209,7 +209,9 @@ namespace kinosteer::harness
         };
         double wallSum = 0.0;
         const auto t0 = std::chrono::steady_clock::now();
+        auto lastReport = t0;
         auto report = [&](std::string finishedName) {
+            lastReport = std::chrono::steady_clock::now();
             progress.elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             progress.meanRunTime = progress.done > 0 ? wallSum / static_cast<double>(progress.done) : 0.0;
             progress.running.clear();
@@ -242,6 +244,11 @@ namespace kinosteer::harness
             [&](std::size_t i) {
                 inFlight[i] = nameOf(i);
                 report("");
+            },
+            [&] {
+                // The terminal's line ticks once a second between starts and ends.
+                if (opt.progress && std::chrono::steady_clock::now() - lastReport > std::chrono::seconds(1))
+                    report("");
             });
         collector.finish(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         return result;

@@ -202,7 +202,7 @@ namespace kinosteer::harness
     }
 
     void runInChildren(std::size_t count, const ProcessLimits &limits, const ChildTask &task, const ChildDone &done,
-                       const ChildStarted &started)
+                       const ChildStarted &started, const std::function<void()> &tick)
     {
         std::vector<Child> running;
         const InterruptGuard guard;
@@ -242,6 +242,8 @@ namespace kinosteer::harness
             for (std::size_t i = 0; i < running.size(); ++i)
                 fds[i] = pollfd{running[i].fd, POLLIN, 0};
             poll(fds.data(), fds.size(), 20);
+            if (tick)
+                tick();
             std::vector<bool> closed(running.size(), false), killed(running.size(), false);
             std::vector<double> residentAtKill(running.size(), 0.0);
             for (std::size_t i = 0; i < running.size(); ++i)

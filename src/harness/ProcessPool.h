@@ -78,10 +78,11 @@ namespace kinosteer::harness
     using ChildStarted = std::function<void(std::size_t task)>;
 
     /// Runs tasks 0 … @p count − 1 (started in that order), at most limits.jobs at once, each
-    /// in a fresh child; @p started (if set) is told of each start.
+    /// in a fresh child; @p started (if set) is told of each start, @p tick (if set) is called
+    /// every 20 ms or so while children run.
     /// SIGINT and SIGTERM are caught meanwhile (the previous handlers are restored after).
     /// @throws std::system_error if a pipe or fork fails (the children started are killed).
     /// @throws Interrupted on SIGINT or SIGTERM, once every child is killed and reaped.
     void runInChildren(std::size_t count, const ProcessLimits &limits, const ChildTask &task, const ChildDone &done,
-                       const ChildStarted &started = {});
+                       const ChildStarted &started = {}, const std::function<void()> &tick = {});
 }  // namespace kinosteer::harness

@@ -260,6 +260,23 @@ TEST(ProcessPool, SigtermKillsEveryChildAndThrowsInterrupted)
     EXPECT_EQ(runAll(1, ProcessLimits{}, [](std::size_t) { return std::string("again"); }).at(0).bytes, "again");
 }
 
+TEST(ProcessPool, StartsAreToldInOrderAndTicksComeWhileChildrenRun)
+{
+    std::vector<std::size_t> started;
+    int ticks = 0;
+    ProcessLimits limits;
+    limits.jobs = 2;
+    kinosteer::harness::runInChildren(
+        3, limits,
+        [](std::size_t) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(200));
+            return std::string("x");
+        },
+        [](ChildOutcome) {}, [&](std::size_t i) { started.push_back(i); }, [&] { ++ticks; });
+    EXPECT_EQ(started, (std::vector<std::size_t>{0, 1, 2}));
+    EXPECT_GE(ticks, 10);  // ≥ 0.4 s of children, a tick every ≤ 20 ms
+}
+
 TEST(ProcessPool, ATruncatedRecordFromAChildIsRejected)
 {
     kinosteer::harness::RunRecord r;
