@@ -30,6 +30,8 @@ case "$engine" in
   *) fail "unknown engine $engine" ;;
 esac
 
+# Daemons a crashed earlier run left behind are stopped through their pid files first.
+if [ "$engine" = slurm ] && [ -d "$work/slurm" ]; then bash "$scripts/slurm-local.sh" stop "$work/slurm" > /dev/null; fi
 rm -rf "$work"
 mkdir -p "$work"
 cd "$work"
@@ -43,11 +45,16 @@ if [ "$engine" = slurm ]; then
   trap 'bash "$scripts/slurm-local.sh" stop "$work/slurm" > /dev/null 2>&1 || true' EXIT
   bash "$scripts/slurm-local.sh" start "$work/slurm"
   export SLURM_CONF="$work/slurm/slurm.conf"
+  # A job that never ends (a node that never comes up) is cancelled, failing sbatch --wait.
+  (trap 'kill $nap 2> /dev/null; exit 0' TERM; sleep 200 & nap=$!; wait $nap; scancel --quiet --user=root) \
+    > /dev/null 2>&1 &
+  watchdog=$!
   # --- README: Slurm
   mkdir -p out/cluster
   sbatch --wait --array=0-3 --output=out/cluster/slurm-%A_%a.out \
     --wrap 'kinosteer_benchmark cluster.cfg --output out/cluster --quiet --shard $SLURM_ARRAY_TASK_ID/4'
   # ---
+  kill "$watchdog" 2> /dev/null || true
   for f in out/cluster/slurm-*.out; do
     grep -q "^log: .*cluster.shard[0-3]of4.log" "$f" || { cat "$f" >&2; fail "$f: the shard did not write its log"; }
   done
