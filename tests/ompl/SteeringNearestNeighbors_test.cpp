@@ -201,6 +201,8 @@ namespace
         {
             // The point of the structure: most candidates are pruned without a solve.
             EXPECT_LT(nn.distanceEvaluations(), nn.candidatesConsidered()) << ns.name;
+            // No exact distance was ever below its bound (the safety net stayed off).
+            EXPECT_TRUE(nn.prunes()) << ns.name;
         }
     }
 }  // namespace

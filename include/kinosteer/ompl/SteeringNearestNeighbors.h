@@ -27,6 +27,12 @@
 /// - Dubins (both modes) and Reeds–Shepp: a path of length L from p to q with curvature at
 ///   most 1/ρ has L ≥ ‖q − p‖ (a curve is no shorter than its chord) and L ≥ ρ·|wrap(θ_q − θ_p)|
 ///   (the heading changes by ∫κ ds ≤ L/ρ, and the net change is at least the wrapped one).
+///   Lateral offset: with y_a the offset of q from p across a's heading (y_a = −sin θ_a·Δx +
+///   cos θ_a·Δy), driving at unit speed in either gear gives |dy/ds| = |sin(θ(s) − θ_a)| ≤
+///   min(1, s/ρ) (the heading has turned at most s/ρ after s metres), so
+///   |y_a| ≤ ∫₀ᴸ min(1, s/ρ) ds = L²/(2ρ) for L ≤ ρ and L − ρ/2 beyond: L ≥ √(2ρ|y_a|) when
+///   |y_a| ≤ ρ/2, else L ≥ |y_a| + ρ/2. Running the path backwards from b gives the same in
+///   b's frame (y_b), so the bound is max(‖Δp‖, ρ|Δθ|, f(|y_a|), f(|y_b|)) and symmetric.
 ///   Symmetric Dubins is the minimum of two such lengths, so the same bound holds for it; the
 ///   bound is symmetric, so it serves both argument orders of the asymmetric Dubins cost.
 ///   Weighted Reeds–Shepp, L_f + w_rev·L_r + w_cusp·n ≥ min(1, w_rev)·(L_f + L_r): the same
@@ -94,12 +100,16 @@ namespace kinosteer
         {
             std::array<double, 3> q{{0.0, 0.0, 0.0}};  ///< bound coordinates (unused ones 0)
             double theta{0.0};                         ///< heading, rad (SE(2) spaces; else 0)
+            double cosTheta{1.0};                      ///< cos θ (car spaces' lateral bound)
+            double sinTheta{0.0};                      ///< sin θ
         };
 
         bool valid{false};          ///< false: no bound, scan linearly
         bool planar{true};          ///< SE(2) state (q = x, y and θ = yaw); else model coordinates
         double coordinateScale{0};  ///< c_q, cost per unit of ‖Δq‖
         double headingScale{0};     ///< c_θ, cost per radian of |wrap Δθ| (0: not used)
+        double lateralRadius{0};    ///< ρ of the lateral-offset bound (cars; 0: not used)
+        double lateralScale{0};     ///< cost per metre of the lateral bound f (min(1, w_rev) or 1)
         double absoluteSlack{0};    ///< subtracted from every bound, cost units
         std::string description;    ///< what the bound is, for logs and messages
         /// The informed model whose coordinates q are used (non-planar spaces).
@@ -122,8 +132,10 @@ namespace kinosteer
                 b.valid = true;
                 b.coordinateScale = 1.0;
                 b.headingScale = d->turningRadius();
+                b.lateralRadius = d->turningRadius();
+                b.lateralScale = 1.0;
                 b.absoluteSlack = kAbsoluteSlack * d->turningRadius();
-                b.description = "Dubins: max(|dp|, rho |dtheta|)";
+                b.description = "Dubins: max(|dp|, rho |dtheta|, lateral offsets)";
                 return b;
             }
             if (const auto *rs = dynamic_cast<const ReedsSheppStateSpace *>(&space))
@@ -135,8 +147,10 @@ namespace kinosteer
                 b.valid = true;
                 b.coordinateScale = k;
                 b.headingScale = k * rs->turningRadius();
+                b.lateralRadius = rs->turningRadius();
+                b.lateralScale = k;
                 b.absoluteSlack = kAbsoluteSlack * rs->turningRadius();
-                b.description = "Reeds-Shepp: " + std::to_string(k) + " max(|dp|, rho |dtheta|)";
+                b.description = "Reeds-Shepp: " + std::to_string(k) + " max(|dp|, rho |dtheta|, lateral offsets)";
                 return b;
             }
             const auto *hooks = dynamic_cast<const SteeringSpaceHooks *>(&space);
@@ -166,6 +180,11 @@ namespace kinosteer
                 f.q[0] = se2->getX();
                 f.q[1] = se2->getY();
                 f.theta = se2->getYaw();
+                if (lateralRadius > 0.0)
+                {
+                    f.cosTheta = std::cos(f.theta);
+                    f.sinTheta = std::sin(f.theta);
+                }
             }
             else
                 model->coordinates(s, f.q.data());
@@ -185,7 +204,21 @@ namespace kinosteer
             double lb = coordinateBound(a, b);
             if (headingScale > 0.0)
                 lb = std::max(lb, headingScale * std::fabs(wrapPi(a.theta - b.theta)));
+            if (lateralRadius > 0.0)
+            {
+                const double dx = b.q[0] - a.q[0], dy = b.q[1] - a.q[1];
+                const double ya = std::fabs(-a.sinTheta * dx + a.cosTheta * dy);
+                const double yb = std::fabs(-b.sinTheta * dx + b.cosTheta * dy);
+                lb = std::max(lb, lateralScale * lateralLength(std::max(ya, yb)));
+            }
             return shrink(lb);
+        }
+
+        /// The least length of a path of curvature ≤ 1/ρ whose end is @p y metres off the
+        /// start's (or the end's) heading line: √(2ρy) for y ≤ ρ/2, y + ρ/2 beyond.
+        double lateralLength(double y) const
+        {
+            return y <= 0.5 * lateralRadius ? std::sqrt(2.0 * lateralRadius * y) : y + 0.5 * lateralRadius;
         }
 
         /// @p lb with the slacks applied (never below 0).
