@@ -98,6 +98,8 @@ namespace kinosteer::harness
             };
             if (names(x) != names(y))
                 differ(a, b, "the planner list", names(x), names(y));
+            // A shard holding no run of a planner has no progress block for it, so no progress
+            // property names: only names both logs give must agree.
             for (std::size_t v = 0; v < x.planners.size(); ++v)
             {
                 std::string px, py;
@@ -105,7 +107,7 @@ namespace kinosteer::harness
                     px += (px.empty() ? "" : ", ") + p;
                 for (const auto &p : y.planners[v].progressProperties)
                     py += (py.empty() ? "" : ", ") + p;
-                if (px != py)
+                if (px != py && !px.empty() && !py.empty())
                     differ(a, b, "the progress properties of " + x.planners[v].name, px, py);
             }
         }
@@ -171,6 +173,7 @@ namespace kinosteer::harness
         const unsigned int runCount = e0.runCount;
         // owner[v][r]: the shard holding run r of planner v, and its place there.
         std::vector<std::vector<std::pair<unsigned int, std::size_t>>> owner(planners);
+        std::vector<std::vector<std::string>> progressNames(planners);
         for (std::size_t v = 0; v < planners; ++v)
         {
             const std::string &label = e0.planners[v].name;
@@ -194,12 +197,31 @@ namespace kinosteer::harness
                 owner[v].emplace_back(k, at);
             }
             for (unsigned int k = 0; k < n; ++k)
-                if (byIndex[k]->experiment.planners[v].runs.size() != next[k] ||
-                    byIndex[k]->experiment.planners[v].progress.size() != next[k])
-                    throw MergeError(byIndex[k]->log + ": planner " + label + " holds " +
-                                     std::to_string(byIndex[k]->experiment.planners[v].runs.size()) + " runs, shard " +
-                                     shardText(k, n) + " of " + std::to_string(runCount) +
+            {
+                const PlannerRecord &p = byIndex[k]->experiment.planners[v];
+                if (p.runs.size() != next[k])
+                    throw MergeError(byIndex[k]->log + ": planner " + label + " holds " + std::to_string(p.runs.size()) +
+                                     " runs, shard " + shardText(k, n) + " of " + std::to_string(runCount) +
                                      " runs per planner holds " + std::to_string(next[k]));
+                // Progress: one entry per run, or none at all (a planner without progress properties).
+                if (!p.progress.empty() && p.progress.size() != p.runs.size())
+                    throw MergeError(byIndex[k]->log + ": planner " + label + " has progress data of " +
+                                     std::to_string(p.progress.size()) + " runs but " + std::to_string(p.runs.size()) +
+                                     " runs");
+            }
+            // The progress property names: those of the shards that hold runs with progress.
+            std::vector<std::string> names;
+            for (unsigned int k = 0; k < n && names.empty(); ++k)
+                names = byIndex[k]->experiment.planners[v].progressProperties;
+            for (unsigned int k = 0; k < n; ++k)
+            {
+                const PlannerRecord &p = byIndex[k]->experiment.planners[v];
+                if (!p.runs.empty() && p.progress.empty() != names.empty())
+                    throw MergeError(byIndex[k]->log + ": planner " + label +
+                                     (names.empty() ? " has progress data, the other shards none"
+                                                    : " has no progress data, other shards have"));
+            }
+            progressNames[v] = names;
         }
 
         MergedShards out;
@@ -245,12 +267,14 @@ namespace kinosteer::harness
             PlannerRecord &rec = m.planners[v];
             rec.runs.clear();
             rec.progress.clear();
+            rec.progressProperties = progressNames[v];
             bool haveCommon = false;
             for (const auto &[k, at] : owner[v])
             {
                 const PlannerRecord &p = byIndex[k]->experiment.planners[v];
                 rec.runs.push_back(p.runs[at]);
-                rec.progress.push_back(p.progress[at]);
+                if (!rec.progressProperties.empty())
+                    rec.progress.push_back(p.progress[at]);
                 // The parameters an unsharded run records: those its first completed run reported,
                 // which is what the shard holding that run recorded.
                 if (!haveCommon && value(p.runs[at], "crashed BOOLEAN") == "0")

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "harness/BenchmarkLog.h"
+#include "harness/BenchmarkLogReader.h"
 #include "harness/LogMerge.h"
 #include "harness/ResultCollector.h"
 
@@ -46,7 +47,8 @@ namespace
             PlannerRecord p;
             p.name = kPlanners[v];
             p.common["range"] = "3";
-            p.progressProperties = {"time REAL", "best cost REAL"};
+            if (v != 2)  // control_SST: no progress properties (as some OMPL planners)
+                p.progressProperties = {"time REAL", "best cost REAL"};
             for (unsigned int r = 0; r < kRuns; ++r)
             {
                 // Planner 1's run 0 crashed: its parameters are those its run 1 reported.
@@ -58,7 +60,8 @@ namespace
                 run["solved BOOLEAN"] = crashed ? "0" : "1";
                 run["path length REAL"] = std::to_string(10 + v * 10 + r);
                 p.runs.push_back(run);
-                p.progress.push_back({{std::to_string(r), std::to_string(v)}});
+                if (v != 2)
+                    p.progress.push_back({{std::to_string(r), std::to_string(v)}});
             }
             e.planners.push_back(p);
         }
@@ -93,7 +96,8 @@ namespace
                 if ((v * e.runCount + r) % n == k)
                 {
                     p.runs.push_back(e.planners[v].runs[r]);
-                    p.progress.push_back(e.planners[v].progress[r]);
+                    if (!e.planners[v].progress.empty())
+                        p.progress.push_back(e.planners[v].progress[r]);
                     const bool ok = e.planners[v].runs[r].at("crashed BOOLEAN") == "0";
                     if (ok && p.common.at("range") == "the config's")
                         p.common = e.planners[v].common;
@@ -104,6 +108,12 @@ namespace
             if (best.solved)
                 s.sidecar.paths.push_back(best);
         }
+        // As written and read back: a planner without runs in the shard loses its progress
+        // property names (the log has no progress block for it).
+        std::ostringstream out;
+        writeLog(out, x);
+        std::istringstream in(out.str());
+        x = readLog(in, s.log);
         return s;
     }
 
@@ -264,13 +274,20 @@ TEST(LogMerge, ShardsWhoseRunsAreNotTheirShardsAreRefused)
                            "but run 3 of the experiment, which shard 1/2 holds there, has seed " +
                                std::to_string(runSeed(7, "geometric_RRT[analytical]", 3)));
     in = shards(e, 2);
-    in[0].experiment.planners[2].runs.pop_back();
-    in[0].experiment.planners[2].progress.pop_back();
+    in[0].experiment.planners[2].runs.pop_back();  // control_SST has no progress data
     EXPECT_NE(refusal(in).find("out/merge.shard0of2.log: planner control_SST[sampled] holds 2 runs"), std::string::npos);
     in = shards(e, 2);
     in[0].experiment.planners[2].runs.push_back(in[0].experiment.planners[2].runs.back());
     EXPECT_EQ(refusal(in), "out/merge.shard0of2.log: planner control_SST[sampled] holds 4 runs, shard 0/2 of 5 runs "
                            "per planner holds 3");
+    // Progress data of some runs only, or of one shard only.
+    in = shards(e, 2);
+    in[1].experiment.planners[0].progress.pop_back();
+    EXPECT_EQ(refusal(in), "out/merge.shard1of2.log: planner geometric_RRT[analytical] has progress data of 1 runs but 2 runs");
+    in = shards(e, 2);
+    in[1].experiment.planners[0].progress.clear();
+    in[1].experiment.planners[0].progressProperties.clear();
+    EXPECT_EQ(refusal(in), "out/merge.shard1of2.log: planner geometric_RRT[analytical] has no progress data, other shards have");
 }
 
 TEST(LogMerge, ConfigHashIsFnv1a64OfTheBytes)
