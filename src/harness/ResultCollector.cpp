@@ -158,7 +158,7 @@ namespace kinosteer::harness
 
     void ResultCollector::countMessages(RunRecord &r) const
     {
-        if (pb_.memLimit > 0 && kEnforceMemoryLimit)
+        if (pb_.memLimit > 0)
             r.props["memory exceeded BOOLEAN"] = r.memoryExceeded ? "1" : "0";
         r.props["ompl warnings INTEGER"] = std::to_string(r.warnings);
         r.props["ompl errors INTEGER"] = std::to_string(r.errors);

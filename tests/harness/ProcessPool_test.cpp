@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <cstdlib>
@@ -118,6 +119,20 @@ TEST(ProcessPool, TheAddressSpaceLimitHoldsInTheChild)
 
 namespace
 {
+    /// This process's resident memory, MB (a child starts with at most this much).
+    double selfResidentMB()
+    {
+        long size = 0, resident = 0;
+        std::FILE *f = std::fopen("/proc/self/statm", "r");
+        if (f)
+        {
+            if (std::fscanf(f, "%ld %ld", &size, &resident) != 2)
+                resident = 0;
+            std::fclose(f);
+        }
+        return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+    }
+
     /// Touches @p mb MB (resident), then sleeps until killed (or returns after 5 s).
     std::string touchAndWait(std::size_t mb)
     {
@@ -132,7 +147,8 @@ TEST(ProcessPool, AChildPastItsResidentMemoryLimitIsKilledAndTheOthersAreNot)
 {
     ProcessLimits limits;
     limits.jobs = 2;
-    limits.residentMB = 150;
+    const double base = selfResidentMB();
+    limits.residentMB = base + 150;
     const auto out = runAll(2, limits, [](std::size_t i) -> std::string {
         if (i == 0)
             return touchAndWait(400);
@@ -144,8 +160,8 @@ TEST(ProcessPool, AChildPastItsResidentMemoryLimitIsKilledAndTheOthersAreNot)
     EXPECT_FALSE(big.killed);
     EXPECT_FALSE(big.finished());
     EXPECT_EQ(big.signal, SIGKILL);
-    EXPECT_GT(big.residentAtKill, 150.0);
-    EXPECT_GT(big.peakResidentMB, 150.0);
+    EXPECT_GT(big.residentAtKill, base + 150.0);
+    EXPECT_GT(big.peakResidentMB, base + 150.0);
     EXPECT_LT(big.wallTime, 4.0) << "killed at once, not after its 5 s";
     EXPECT_NE(big.describe().find("was killed at "), std::string::npos) << big.describe();
     EXPECT_NE(big.describe().find(" MB resident"), std::string::npos) << big.describe();
@@ -157,7 +173,8 @@ TEST(ProcessPool, AChildPastItsResidentMemoryLimitIsKilledAndTheOthersAreNot)
 TEST(ProcessPool, ALargeAddressSpaceWithLittleResidentMemoryIsNotKilled)
 {
     ProcessLimits limits;
-    limits.residentMB = 150;
+    const double base = selfResidentMB();
+    limits.residentMB = base + 150;
     const auto out = runAll(1, limits, [](std::size_t) -> std::string {
         // 4 GiB of address space, 8 MB of it touched.
         const std::size_t size = std::size_t(4) << 30;
@@ -171,7 +188,7 @@ TEST(ProcessPool, ALargeAddressSpaceWithLittleResidentMemoryIsNotKilled)
     ASSERT_EQ(out.size(), 1u);
     EXPECT_TRUE(out.at(0).finished()) << out.at(0).describe();
     EXPECT_EQ(out.at(0).bytes, "ok");
-    EXPECT_LT(out.at(0).peakResidentMB, 150.0);
+    EXPECT_LT(out.at(0).peakResidentMB, base + 150.0);
 }
 
 TEST(ProcessPool, PeakResidentMemoryAndCpuTimeOfEachChildAreMeasured)

@@ -129,6 +129,8 @@ TEST(RunExecutor, OneControlRunInProcess)
 
 TEST(RunExecutor, MemLimitStopsSolveOnResidentMemoryWithThePlannersStatus)
 {
+    if (!kEnforceMemoryLimit)
+        GTEST_SKIP() << "sanitizer builds do not enforce mem_limit";
     // The goal is walled in: RRT grows its tree until something stops it. mem_limit = 4 MB
     // of resident memory above the run's start stops it long before the 60 s time limit.
     std::string text = kConfig;
