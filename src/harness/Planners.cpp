@@ -50,8 +50,17 @@
 #include <ompl/geometric/planners/sst/SST.h>
 #include <ompl/geometric/planners/stride/STRIDE.h>
 
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
+
 #include <algorithm>
 #include <map>
+#include <stdexcept>
+#include <type_traits>
+
+#include "kinosteer/ompl/SteeringNearestNeighbors.h"
 
 namespace kinosteer::harness
 {
@@ -76,6 +85,102 @@ namespace kinosteer::harness
         ControlFactory ctl()
         {
             return [](const oc::SpaceInformationPtr &si, const PlannerContext &) { return std::make_shared<P>(si); };
+        }
+
+        /// The element type of a NearestNeighbors<T>.
+        template <class NN>
+        struct NeighborElement;
+        template <class T>
+        struct NeighborElement<ompl::NearestNeighbors<T>>
+        {
+            using type = T;
+        };
+
+        /// What the log records of a planner's nearest-neighbour structure.
+        template <class T>
+        std::string neighborStructureName(const ompl::NearestNeighbors<T> *nn)
+        {
+            if (dynamic_cast<const SteeringNearestNeighbors<T> *>(nn) != nullptr)
+                return "steering";
+            if (dynamic_cast<const ompl::NearestNeighborsGNATNoThreadSafety<T> *>(nn) != nullptr)
+                return "ompl:GNATNoThreadSafety";
+            if (dynamic_cast<const ompl::NearestNeighborsGNAT<T> *>(nn) != nullptr)
+                return "ompl:GNAT";
+            if (dynamic_cast<const ompl::NearestNeighborsSqrtApprox<T> *>(nn) != nullptr)
+                return "ompl:SqrtApprox";
+            if (dynamic_cast<const ompl::NearestNeighborsLinear<T> *>(nn) != nullptr)
+                return "ompl:Linear";
+            return "ompl:other";
+        }
+
+        /// Planner P (one whose nearest neighbours live in its protected `nn_`) with
+        /// kinosteer::SteeringNearestNeighbors as its default structure on spaces with a
+        /// steering bound (OMPL's own default elsewhere), and the planner parameter
+        /// `nearest_neighbors`: `steering` (default) or `ompl` (OMPL's default structure,
+        /// GNAT on metric spaces, the approximate SqrtApprox otherwise). After setup the
+        /// parameter reads the structure in use — `steering`, `ompl:GNATNoThreadSafety`,
+        /// `ompl:SqrtApprox`, … —, which is what the log records.
+        template <class P>
+        class WithSteeringNeighbors : public P
+        {
+        public:
+            explicit WithSteeringNeighbors(const ob::SpaceInformationPtr &si) : P(si)
+            {
+                this->params().template declareParam<std::string>(
+                    "nearest_neighbors", [this](const std::string &v) { choose(v); }, [this] { return current(); });
+            }
+
+            void setup() override
+            {
+                using Element = typename NeighborElement<typename std::decay_t<decltype(this->nn_)>::element_type>::type;
+                if (!this->nn_ && ours_ && SteeringNeighborBound::of(*this->si_->getStateSpace()).valid)
+                {
+                    auto nn = std::make_shared<SteeringNearestNeighbors<Element>>(this->si_->getStateSpace());
+                    if constexpr (std::is_same_v<Element, og::PRM::Vertex>)
+                    {
+                        nn->setStateFunction([this](const Element &v) {
+                            return static_cast<const ob::State *>(this->stateProperty_[v]);
+                        });
+                        // OMPL 1.5.2's PRM::setup() sets the distance function only on the
+                        // structure it creates itself.
+                        nn->setDistanceFunction(
+                            [this](const Element &a, const Element &b) { return this->distanceFunction(a, b); });
+                    }
+                    this->nn_ = nn;
+                }
+                P::setup();
+            }
+
+        private:
+            void choose(const std::string &v)
+            {
+                if (v == "steering")
+                    ours_ = true;
+                else if (v == "ompl" || v.rfind("ompl:", 0) == 0)
+                {
+                    ours_ = false;
+                    if (this->nn_ && neighborStructureName(this->nn_.get()) == "steering")
+                        this->nn_.reset();
+                }
+                else
+                    throw std::invalid_argument("nearest_neighbors = '" + v + "': expected steering or ompl");
+            }
+
+            std::string current() const
+            {
+                if (this->nn_)
+                    return neighborStructureName(this->nn_.get());
+                return ours_ ? "steering" : "ompl";
+            }
+
+            bool ours_{true};
+        };
+
+        /// geo<P>() with Kinosteer's nearest neighbours (WithSteeringNeighbors).
+        template <class P>
+        GeometricFactory geoNN()
+        {
+            return [](const ob::SpaceInformationPtr &si) { return std::make_shared<WithSteeringNeighbors<P>>(si); };
         }
 
         /// A grid over the workspace x, y; a full state in a cell keeps the sampled heading
@@ -161,24 +266,24 @@ namespace kinosteer::harness
             // approximation bound and SPARS's spanner use the triangle inequality; STRIDE
             // prunes a GNAT with it.
             static const std::map<std::string, Entry> c = {
-                {"rrt", {"RRT", geo<og::RRT>(), ctl<oc::RRT>(), true, kNone, true}},
+                {"rrt", {"RRT", geoNN<og::RRT>(), ctl<oc::RRT>(), true, kNone, true}},
                 {"est", {"EST", geo<og::EST>(), ctl<oc::EST>(), true, kNone, true}},
                 {"pdst", {"PDST", geo<og::PDST>(), ctl<oc::PDST>(), true, kNone, true}},
                 {"kpiece", {"KPIECE1", geo<og::KPIECE1>(), ctl<oc::KPIECE1>(), false, kNone, true}},
-                {"sst", {"SST", geo<og::SST>(), ctl<oc::SST>(), false, kNone, true}},
+                {"sst", {"SST", geoNN<og::SST>(), ctl<oc::SST>(), false, kNone, true}},
                 {"sycloprrt", {"SyclopRRT", nullptr, syclop<oc::SyclopRRT>(), true, kNone, true}},
                 {"syclopest", {"SyclopEST", nullptr, syclop<oc::SyclopEST>(), false, kNone, true}},
                 {"rrtconnect", {"RRTConnect", geo<og::RRTConnect>(), nullptr, false, kSymmetric, true}},
-                {"lazyrrt", {"LazyRRT", geo<og::LazyRRT>(), nullptr, false, kNone, true}},
-                {"rrtstar", {"RRTstar", geo<og::RRTstar>(), nullptr, false, kNone, true}},
-                {"lbtrrt", {"LBTRRT", geo<og::LBTRRT>(), nullptr, false, kSymmetricMetric, true}},
+                {"lazyrrt", {"LazyRRT", geoNN<og::LazyRRT>(), nullptr, false, kNone, true}},
+                {"rrtstar", {"RRTstar", geoNN<og::RRTstar>(), nullptr, false, kNone, true}},
+                {"lbtrrt", {"LBTRRT", geoNN<og::LBTRRT>(), nullptr, false, kSymmetricMetric, true}},
                 {"lazylbtrrt",
                  {"LazyLBTRRT", geo<og::LazyLBTRRT>(), nullptr, false, kSymmetricMetric, true,
                   "OMPL 1.5.2's LazyLBTRRT aborts on an assertion of LPAstarOnGraph::removeEdge in about 2 of 5 "
                   "runs, on OMPL's own SE2StateSpace too (20 seeded 0.5 s runs around a wall: 8 aborted); the "
                   "harness records those runs as crashed"}},
                 {"trrt", {"TRRT", geo<og::TRRT>(), nullptr, false, kNone, true}},
-                {"rrtxstatic", {"RRTXstatic", geo<og::RRTXstatic>(), nullptr, false, kNone, true}},
+                {"rrtxstatic", {"RRTXstatic", geoNN<og::RRTXstatic>(), nullptr, false, kNone, true}},
                 {"bitstar", {"BITstar", geo<og::BITstar>(), nullptr, false, kSymmetricInformed, true}},
                 {"abitstar", {"ABITstar", geo<og::ABITstar>(), nullptr, false, kSymmetricInformed, true}},
                 {"aitstar", {"AITstar", geo<og::AITstar>(), nullptr, false, kSymmetricInformed, true}},
@@ -187,9 +292,9 @@ namespace kinosteer::harness
                 {"sbl", {"SBL", geo<og::SBL>(), nullptr, false, kSymmetric, true}},
                 {"bkpiece", {"BKPIECE1", geo<og::BKPIECE1>(), nullptr, false, kSymmetric, true}},
                 {"lbkpiece", {"LBKPIECE1", geo<og::LBKPIECE1>(), nullptr, false, kSymmetric, true}},
-                {"prm", {"PRM", geo<og::PRM>(), nullptr, false, kSymmetric, true}},
+                {"prm", {"PRM", geoNN<og::PRM>(), nullptr, false, kSymmetric, true}},
                 {"lazyprm", {"LazyPRM", geo<og::LazyPRM>(), nullptr, false, kSymmetric, true}},
-                {"prmstar", {"PRMstar", geo<og::PRMstar>(), nullptr, false, kSymmetric, true}},
+                {"prmstar", {"PRMstar", geoNN<og::PRMstar>(), nullptr, false, kSymmetric, true}},
                 {"lazyprmstar", {"LazyPRMstar", geo<og::LazyPRMstar>(), nullptr, false, kSymmetric, true}},
                 {"spars", {"SPARS", geo<og::SPARS>(), nullptr, false, kSymmetricMetric, true}},
                 {"spars2", {"SPARStwo", geo<og::SPARStwo>(), nullptr, false, kSymmetricMetric, true}},
@@ -199,9 +304,9 @@ namespace kinosteer::harness
                 {"anytimepathshortening",
                  {"APS", geo<og::AnytimePathShortening>(), nullptr, false, kSymmetric, true}},
                 {"cforest", {"CForest", geo<og::CForest>(), nullptr, false, kNone, true}},
-                {"informedrrtstar", {"InformedRRTstar", geo<og::InformedRRTstar>(), nullptr, false, kInformed, false}},
-                {"sorrtstar", {"SORRTstar", geo<og::SORRTstar>(), nullptr, false, kInformed, false}},
-                {"rrtsharp", {"RRT#", geo<og::RRTsharp>(), nullptr, false, kNone, false}},
+                {"informedrrtstar", {"InformedRRTstar", geoNN<og::InformedRRTstar>(), nullptr, false, kInformed, false}},
+                {"sorrtstar", {"SORRTstar", geoNN<og::SORRTstar>(), nullptr, false, kInformed, false}},
+                {"rrtsharp", {"RRT#", geoNN<og::RRTsharp>(), nullptr, false, kNone, false}},
                 {"bitrrt", {"BiTRRT", geo<og::BiTRRT>(), nullptr, false, kSymmetric, false}},
             };
             return c;

@@ -24,8 +24,12 @@ jq("[.planners[] | select(.mode == \"analytical\") | .name] | join(\",\")"
    "geometric_RRT[analytical],control_RRT[steered],geometric_KPIECE1[analytical]")
 jq("[.planners[] | .runs] | unique | join(\",\")" "2")
 jq("[.planners[] | select(.mode == \"analytical\") | .solved == .runs] | all" "true")
-# The exact connections reach the goal state itself.
-jq("[.planners[] | select(.name | startswith(\"geometric_\")) | .median_goal_distance] | unique | join(\",\")" "0")
+# KPIECE1's exact connections reach the goal state itself. Geometric RRT stops at the first
+# state within goal_tolerance (0.5): whether that is the goal itself depends on the tree (with
+# exact nearest neighbours one of the two runs stops 0.07 m short), so it is checked against
+# the tolerance.
+jq("[.planners[] | select(.name == \"geometric_KPIECE1[analytical]\") | .median_goal_distance] | unique | join(\",\")" "0")
+jq("[.planners[] | select(.name == \"geometric_RRT[analytical]\") | .median_goal_distance <= 0.5] | all" "true")
 execute_process(COMMAND /usr/bin/ompl_benchmark_statistics "${WORK}/tiny_di.log" -d "${WORK}/di.db"
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 execute_process(COMMAND sqlite3 "${WORK}/di.db" "select count(*) from runs" OUTPUT_VARIABLE runs)

@@ -649,8 +649,11 @@ namespace kinosteer
     /// Gives @p planner a SteeringNearestNeighbors on its own state space: the one line
     /// `kinosteer::useSteeringNearestNeighbors(*planner);` for every OMPL planner with a
     /// `template <template <typename> class NN> void setNearestNeighbors()` (RRT, RRT*,
-    /// InformedRRT*, SORRT*, RRT#, RRTXstatic, LazyRRT, TRRT, SST, PRM, …). Like OMPL's
-    /// setNearestNeighbors() it clears the planner.
+    /// InformedRRT*, SORRT*, RRT#, RRTXstatic, LazyRRT, TRRT, SST, …). Like OMPL's
+    /// setNearestNeighbors() it clears the planner. Not for PRM / PRM*: OMPL 1.5.2's
+    /// PRM::setup() never sets the distance function of a structure given through
+    /// setNearestNeighbors() (any structure then throws std::bad_function_call), and its
+    /// vertices need a state function; the harness does both in a PRM subclass.
     template <class Planner>
     void useSteeringNearestNeighbors(Planner &planner)
     {
