@@ -1,0 +1,432 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Issue 15 part 2: what exact steering-aware nearest neighbours give the planners, side by
+// side in one run. RRT*, PRM*, RRT and BIT* plan on the parking lot of configs/default.cfg and
+// on OMPL.app's Maze (Maze_kcar.cfg: the kinematic car's ρ = √3 m), with OMPL's own
+// DiscreteMotionValidator and a plain validity checker (DropInRrtStar.h), in three variants:
+//   ompl+ompl    OMPL's DubinsStateSpace / ReedsSheppStateSpace, OMPL's default NN
+//                (GNAT on the metric Reeds–Shepp space, the approximate SqrtApprox on Dubins)
+//   ours+ompl    Kinosteer's space, OMPL's default NN (RRT* only: separates the two effects)
+//   ours+ours    Kinosteer's space, kinosteer::SteeringNearestNeighbors
+// (BIT* in OMPL 1.5.2 accepts no custom structure: its ours+ours is Kinosteer's space with
+// BIT*'s own; PRM* and BIT* need a symmetric distance and run on Reeds–Shepp only.)
+// Each run plans for the longest time and samples the iterations (RRT*, BIT*: iterations;
+// RRT: tree states; PRM*: milestones) and the best cost at every time asked for; the
+// nearest-neighbour calls are timed (their share of the planner's time is reported).
+// Prints medians and the ratios ours+ours / ompl+ompl.
+//
+//   nn_planner_benchmark [--parking configs/default.cfg] [--maze DIR/Maze_kcar.cfg]
+//                        [--runs 5] [--times 1,5] [--seed 7] [--planners rrtstar,prmstar,rrt,bitstar]
+//                        [--worlds parking,maze] [--cars dubins,reeds_shepp]
+
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/tools/config/SelfConfig.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "DropInRrtStar.h"
+#include "kinosteer/ompl/SteeringNearestNeighbors.h"
+
+using namespace kinosteer;
+using namespace kinosteer::dropin;
+
+namespace
+{
+    using Clock = std::chrono::steady_clock;
+
+    /// Forwards every call to @p inner and adds the time spent to a shared counter (ns).
+    template <class T>
+    class TimedNeighbors : public ompl::NearestNeighbors<T>
+    {
+    public:
+        TimedNeighbors(std::shared_ptr<ompl::NearestNeighbors<T>> inner, std::atomic<long long> *ns)
+          : inner_(std::move(inner)), ns_(ns)
+        {
+        }
+        void setDistanceFunction(const typename ompl::NearestNeighbors<T>::DistanceFunction &d) override
+        {
+            ompl::NearestNeighbors<T>::setDistanceFunction(d);
+            inner_->setDistanceFunction(d);
+        }
+        bool reportsSortedResults() const override { return inner_->reportsSortedResults(); }
+        void clear() override { inner_->clear(); }
+        void add(const T &d) override { timed([&] { inner_->add(d); }); }
+        void add(const std::vector<T> &d) override { timed([&] { inner_->add(d); }); }
+        bool remove(const T &d) override
+        {
+            bool r = false;
+            timed([&] { r = inner_->remove(d); });
+            return r;
+        }
+        /// Queries so far (nearest, nearestK, nearestR).
+        std::uint64_t queries() const { return queries_.load(); }
+        /// Exact distance evaluations of the queries, when the inner structure counts them (else −1).
+        double evaluations() const
+        {
+            if (const auto *s = dynamic_cast<const SteeringNearestNeighbors<T> *>(inner_.get()))
+                return static_cast<double>(s->distanceEvaluations());
+            return -1.0;
+        }
+        T nearest(const T &d) const override
+        {
+            T r{};
+            timed([&] { r = inner_->nearest(d); });
+            return r;
+        }
+        void nearestK(const T &d, std::size_t k, std::vector<T> &n) const override
+        {
+            timed([&] { inner_->nearestK(d, k, n); });
+        }
+        void nearestR(const T &d, double r, std::vector<T> &n) const override
+        {
+            timed([&] { inner_->nearestR(d, r, n); });
+        }
+        std::size_t size() const override { return inner_->size(); }
+        void list(std::vector<T> &d) const override { inner_->list(d); }
+
+    private:
+        template <class F>
+        void timed(F &&f) const
+        {
+            queries_.fetch_add(1, std::memory_order_relaxed);
+            const auto t0 = Clock::now();
+            f();
+            ns_->fetch_add(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count(),
+                           std::memory_order_relaxed);
+        }
+        std::shared_ptr<ompl::NearestNeighbors<T>> inner_;
+        std::atomic<long long> *ns_;
+        mutable std::atomic<std::uint64_t> queries_{0};
+    };
+
+    /// The element type of a NearestNeighbors<T>.
+    template <class NN>
+    struct NeighborElement;
+    template <class T>
+    struct NeighborElement<ompl::NearestNeighbors<T>>
+    {
+        using type = T;
+    };
+
+    /// Planner P with its `nn_` timed, holding SteeringNearestNeighbors (@p ours) or OMPL's default.
+    template <class P>
+    class Instrumented : public P
+    {
+    public:
+        Instrumented(const ompl::base::SpaceInformationPtr &si, bool ours) : P(si), ours_(ours) {}
+        void setup() override
+        {
+            if (!this->nn_)
+            {
+                using NN = typename std::decay_t<decltype(this->nn_)>::element_type;
+                using Element = typename NeighborElement<NN>::type;
+                std::shared_ptr<NN> inner;
+                if (ours_)
+                    inner = makeOurs<Element>();
+                else
+                    inner.reset(ompl::tools::SelfConfig::getDefaultNearestNeighbors<Element>(this));
+                this->nn_ = std::make_shared<TimedNeighbors<Element>>(inner, &nnNanoseconds);
+                // OMPL 1.5.2's PRM::setup() sets the distance function only on a structure it creates.
+                if constexpr (std::is_same_v<Element, ompl::geometric::PRM::Vertex>)
+                    this->nn_->setDistanceFunction(
+                        [this](const Element &a, const Element &b) { return this->distanceFunction(a, b); });
+            }
+            P::setup();
+        }
+        std::atomic<long long> nnNanoseconds{0};
+        /// Exact distance evaluations per query of SteeringNearestNeighbors (NaN for OMPL's).
+        double solvesPerQuery() const
+        {
+            using NN = typename std::decay_t<decltype(this->nn_)>::element_type;
+            using E = typename NeighborElement<NN>::type;
+            const auto *t = dynamic_cast<const TimedNeighbors<E> *>(this->nn_.get());
+            if (t == nullptr || t->evaluations() < 0.0 || t->queries() == 0)
+                return std::numeric_limits<double>::quiet_NaN();
+            return t->evaluations() / static_cast<double>(t->queries());
+        }
+        /// Elements in the structure (RRT's tree size).
+        double treeSize() const { return this->nn_ ? static_cast<double>(this->nn_->size()) : 0.0; }
+
+    private:
+        template <class E>
+        std::shared_ptr<ompl::NearestNeighbors<E>> makeOurs()
+        {
+            auto nn = std::make_shared<SteeringNearestNeighbors<E>>(this->si_->getStateSpace());
+            if constexpr (std::is_same_v<E, ompl::geometric::PRM::Vertex>)
+                nn->setStateFunction([this](const E &v) { return static_cast<const ompl::base::State *>(this->stateProperty_[v]); });
+            return nn;
+        }
+        bool ours_;
+    };
+
+    double median(std::vector<double> v)
+    {
+        v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
+        if (v.empty())
+            return std::numeric_limits<double>::quiet_NaN();
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    }
+
+    enum class NnVariant
+    {
+        OmplOmpl,
+        OursOmpl,
+        OursOurs
+    };
+    const char *name(NnVariant v)
+    {
+        return v == NnVariant::OmplOmpl ? "ompl+ompl" : v == NnVariant::OursOmpl ? "ours+ompl" : "ours+ours";
+    }
+
+    struct Sample
+    {
+        double iterations{0};
+        double cost{std::numeric_limits<double>::infinity()};
+    };
+    struct RunResult
+    {
+        std::vector<Sample> at;  ///< one per time
+        double nnShare{0};       ///< NN time / planning time
+        bool solvedExactly{false};
+        double solvesPerQuery{std::numeric_limits<double>::quiet_NaN()};  ///< ours only; add/remove count as queries
+    };
+
+    /// One seeded run: samples at every time of @p times (ascending), stops at the last.
+    RunResult run(const ParkingLot &lot, bool parking, Car car, const std::string &planner, NnVariant variant,
+                  std::uint32_t seed, const std::vector<double> &times)
+    {
+        namespace ob = ompl::base;
+        namespace og = ompl::geometric;
+        const auto level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        ompl::RNG::setSeed(seed);
+        ompl::msg::setLogLevel(level);
+        const bool oursSpace = variant != NnVariant::OmplOmpl;
+        const bool oursNN = variant == NnVariant::OursOurs;
+        ob::StateSpacePtr space;
+        if (car == Car::Dubins)
+            space = oursSpace ? ob::StateSpacePtr(std::make_shared<DubinsStateSpace>(lot.turningRadius))
+                              : ob::StateSpacePtr(std::make_shared<OmplDubins>(lot.turningRadius));
+        else
+            space = oursSpace ? ob::StateSpacePtr(std::make_shared<ReedsSheppStateSpace>(lot.turningRadius))
+                              : ob::StateSpacePtr(std::make_shared<OmplReedsShepp>(lot.turningRadius));
+        ob::RealVectorBounds bounds(2);
+        bounds.setLow(0, lot.problem.bounds->xmin);
+        bounds.setLow(1, lot.problem.bounds->ymin);
+        bounds.setHigh(0, lot.problem.bounds->xmax);
+        bounds.setHigh(1, lot.problem.bounds->ymax);
+        space->as<ob::SE2StateSpace>()->setBounds(bounds);
+        og::SimpleSetup ss(space);
+        const ob::SpaceInformationPtr &si = ss.getSpaceInformation();
+        ss.setStateValidityChecker(std::make_shared<UserValidityChecker>(si, lot.checker, parking ? kUserMargin : 0.0));
+        si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+        ob::ScopedState<ob::SE2StateSpace> start(space), goal(space);
+        start->setXY(lot.problem.start.x, lot.problem.start.y);
+        start->setYaw(lot.problem.start.theta);
+        const Pose2 g = car == Car::Dubins && parking ? dubinsGoal(lot) : lot.problem.goal;
+        goal->setXY(g.x, g.y);
+        goal->setYaw(g.theta);
+        ss.setStartAndGoalStates(start, goal, lot.goalTolerance);
+        ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+        std::function<double()> iterations;
+        std::function<double()> solves = [] { return std::numeric_limits<double>::quiet_NaN(); };
+        std::atomic<long long> *nnNs = nullptr;
+        ob::PlannerPtr p;
+        if (planner == "rrtstar")
+        {
+            auto q = std::make_shared<Instrumented<og::RRTstar>>(si, oursNN);
+            solves = [q] { return q->solvesPerQuery(); };
+            iterations = [q] { return static_cast<double>(q->numIterations()); };
+            nnNs = &q->nnNanoseconds;
+            p = q;
+        }
+        else if (planner == "rrt")
+        {
+            auto q = std::make_shared<Instrumented<og::RRT>>(si, oursNN);
+            solves = [q] { return q->solvesPerQuery(); };
+            // RRT has no iteration counter: its tree size (states added).
+            iterations = [q] { return q->treeSize(); };
+            nnNs = &q->nnNanoseconds;
+            p = q;
+        }
+        else if (planner == "prmstar")
+        {
+            auto q = std::make_shared<Instrumented<og::PRMstar>>(si, oursNN);
+            solves = [q] { return q->solvesPerQuery(); };
+            iterations = [q] { return static_cast<double>(q->milestoneCount()); };
+            nnNs = &q->nnNanoseconds;
+            p = q;
+        }
+        else
+        {
+            auto q = std::make_shared<og::BITstar>(si);
+            iterations = [q] { return static_cast<double>(q->numIterations()); };
+            p = q;
+        }
+        ss.setPlanner(p);
+        ss.setup();
+        RunResult r;
+        r.at.resize(times.size());
+        std::atomic<bool> done{false};
+        const auto t0 = Clock::now();
+        std::thread sampler([&] {
+            for (std::size_t i = 0; i < times.size(); ++i)
+            {
+                while (!done && std::chrono::duration<double>(Clock::now() - t0).count() < times[i])
+                    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+                r.at[i].iterations = iterations();
+                // The planner's own "best cost" progress property where it has one (read while
+                // it plans, as OMPL's Benchmark does); else (RRT, which stops at its first
+                // solution) the solution once solve() has returned.
+                bool found = false;
+                for (const auto &[key, get] : p->getPlannerProgressProperties())
+                    if (key.rfind("best cost", 0) == 0)
+                    {
+                        const double c = std::strtod(get().c_str(), nullptr);
+                        r.at[i].cost = std::isfinite(c) ? c : std::numeric_limits<double>::infinity();
+                        found = true;
+                    }
+                const auto pdef = ss.getProblemDefinition();
+                if (!found && done && pdef->hasExactSolution())
+                    r.at[i].cost = pdef->getSolutionPath()->cost(pdef->getOptimizationObjective()).value();
+            }
+        });
+        const ob::PlannerStatus status = ss.solve(ob::timedPlannerTerminationCondition(times.back()));
+        const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+        done = true;
+        r.solvedExactly = status == ob::PlannerStatus::EXACT_SOLUTION;
+        sampler.join();
+        r.solvesPerQuery = solves();
+        if (nnNs != nullptr)
+            r.nnShare = static_cast<double>(nnNs->load()) * 1e-9 / elapsed;
+        return r;
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::string src = ".";
+    if (const char *s = std::getenv("KINOSTEER_SOURCE_DIR"))
+        src = s;
+    std::string parkingConfig = src + "/configs/default.cfg";
+    std::string mazeConfig = src + "/../shared/data/omplapp/Maze_kcar.cfg";
+    int runs = 5;
+    unsigned int seed = 7;
+    std::vector<double> times{1.0, 5.0};
+    auto split = [](const std::string &v) {
+        std::vector<std::string> out;
+        std::stringstream ss(v);
+        std::string item;
+        while (std::getline(ss, item, ','))
+            out.push_back(item);
+        return out;
+    };
+    std::vector<std::string> planners{"rrtstar", "prmstar", "rrt", "bitstar"}, worlds{"parking", "maze"},
+        cars{"reeds_shepp", "dubins"};
+    for (int i = 1; i + 1 < argc; i += 2)
+    {
+        const std::string key = argv[i], value = argv[i + 1];
+        if (key == "--parking")
+            parkingConfig = value;
+        else if (key == "--maze")
+            mazeConfig = value;
+        else if (key == "--runs")
+            runs = std::stoi(value);
+        else if (key == "--seed")
+            seed = static_cast<unsigned int>(std::stoul(value));
+        else if (key == "--planners")
+            planners = split(value);
+        else if (key == "--worlds")
+            worlds = split(value);
+        else if (key == "--cars")
+            cars = split(value);
+        else if (key == "--times")
+        {
+            times.clear();
+            for (const auto &t : split(value))
+                times.push_back(std::stod(t));
+        }
+        else
+        {
+            std::cerr << "unknown option " << key << "\n";
+            return 2;
+        }
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // RRT* warns about the asymmetric Dubins distance
+    std::printf("| world | car | planner | variant | t (s) | median iterations | ratio | median cost | cost ratio | "
+                "solved | NN share | solves/NN call |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    for (const std::string &world : worlds)
+    {
+        const bool parking = world == "parking";
+        ParkingLot lot = loadParkingLot(parking ? parkingConfig : mazeConfig);
+        if (!parking && lot.problem.keys.find("turningradius") == lot.problem.keys.end())
+            lot.turningRadius = std::sqrt(3.0);  // OMPL.app's kinematic car (README: control = kinematic_car)
+        for (const std::string &carName : cars)
+        {
+            const Car car = carName == "dubins" ? Car::Dubins : Car::ReedsShepp;
+            for (const std::string &planner : planners)
+            {
+                if (car == Car::Dubins && (planner == "prmstar" || planner == "bitstar"))
+                    continue;  // they need a symmetric distance
+                std::vector<NnVariant> variants{NnVariant::OmplOmpl, NnVariant::OursOurs};
+                if (planner == "rrtstar")
+                    variants.insert(variants.begin() + 1, NnVariant::OursOmpl);
+                std::map<NnVariant, std::vector<RunResult>> results;
+                for (int k = 0; k < runs; ++k)
+                    for (NnVariant v : variants)
+                        results[v].push_back(run(lot, parking, car, planner, v, seed + static_cast<unsigned>(k), times));
+                for (std::size_t t = 0; t < times.size(); ++t)
+                {
+                    double baseIt = 0, baseCost = 0;
+                    for (NnVariant v : variants)
+                    {
+                        std::vector<double> it, cost, share, solves;
+                        int solved = 0;
+                        for (const RunResult &r : results[v])
+                        {
+                            it.push_back(r.at[t].iterations);
+                            cost.push_back(r.at[t].cost);
+                            share.push_back(r.nnShare);
+                            solves.push_back(r.solvesPerQuery);
+                            solved += std::isfinite(r.at[t].cost) ? 1 : 0;
+                        }
+                        const double mi = median(it), mc = median(cost);
+                        if (v == NnVariant::OmplOmpl)
+                        {
+                            baseIt = mi;
+                            baseCost = mc;
+                        }
+                        std::printf("| %s | %s | %s | %s | %g | %.0f | %.2f | %.3f | %.3f | %d/%d | %s | %.1f |\n", world.c_str(),
+                                    name(car), planner.c_str(), name(v), times[t], mi, mi / baseIt, mc, mc / baseCost,
+                                    solved, runs,
+                                    planner == "bitstar" ? "n/a"
+                                                         : (std::to_string(static_cast<int>(std::lround(100 * median(share)))) + " %")
+                                                               .c_str(),
+                                    median(solves));
+                        std::fflush(stdout);
+                    }
+                }
+            }
+        }
+    }
+    return 0;
+}
