@@ -13,6 +13,7 @@ option(KINOSTEER_BUILD_TESTS "Build the test suite" ${KINOSTEER_TOP_LEVEL})
 option(KINOSTEER_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${KINOSTEER_TOP_LEVEL})
 option(KINOSTEER_BUILD_TOOLS "Build the command-line tools" ON)
 option(KINOSTEER_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(KINOSTEER_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; scripts/fuzz.sh)" OFF)
 option(KINOSTEER_LONG_TESTS "Register the opt-in long property runs (10^7 cases)" OFF)
 option(BUILD_SHARED_LIBS "Build libkinosteer as a shared library (plugins load next to it)" ON)
 
@@ -137,6 +138,9 @@ if(KINOSTEER_BUILD_TESTS)
 endif()
 if(KINOSTEER_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(KINOSTEER_FUZZ)
+  add_subdirectory(tests/fuzz)  # one libFuzzer target per text parser
 endif()
 
 # ---------------------------------------------------------------- API reference

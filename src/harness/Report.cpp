@@ -1327,7 +1327,9 @@ namespace kinosteer::harness
         {
             const std::string what = "a polygon 'K x1 y1 … xK yK'";
             const auto v = c.numbers("", -1, what);
-            if (v.empty() || v[0] < 1 || v[0] != std::floor(v[0]) || v.size() != 1 + 2 * static_cast<std::size_t>(v[0]))
+            // K is compared with the line's length before it is converted (K may be 1e300 or inf).
+            if (v.empty() || !(v[0] >= 1 && v[0] <= static_cast<double>(v.size())) || v[0] != std::floor(v[0]) ||
+                v.size() != 1 + 2 * static_cast<std::size_t>(v[0]))
                 c.fail(what);
             std::vector<std::array<double, 2>> poly;
             for (std::size_t k = 1; k + 1 < v.size(); k += 2)
@@ -1345,7 +1347,8 @@ namespace kinosteer::harness
         {
             const std::string what = "'path RUN SOLVED LENGTH POSES'";
             const auto h = c.numbers("path", 4, what);
-            if (h[0] < 0 || h[0] != std::floor(h[0]) || (h[1] != 0 && h[1] != 1) || h[3] < 0 ||
+            if (!(h[0] >= 0 && h[0] <= std::numeric_limits<unsigned int>::max()) || h[0] != std::floor(h[0]) ||
+                (h[1] != 0 && h[1] != 1) || h[3] < 0 ||
                 h[3] != std::floor(h[3]) || h[3] > 1e9)
                 c.fail(what + " with whole RUN and POSES and SOLVED 0 or 1");
             RunPath p;

@@ -83,6 +83,7 @@ endif()
 kinosteer_add_test(harness_BenchmarkLogReader_test SOURCES BenchmarkLogReader_test.cpp LABELS harness)
 # The report's charts and figures on synthetic experiments (Svg.h, Report.h).
 kinosteer_add_test(harness_Report_test SOURCES Report_test.cpp LABELS harness)
+kinosteer_add_test(harness_FuzzRegressions_test SOURCES FuzzRegressions_test.cpp LABELS harness)  # what tests/fuzz found
 kinosteer_add_test(harness_LogMerge_test SOURCES LogMerge_test.cpp LABELS harness)
 kinosteer_add_test(harness_LqrDoubleIntegratorPlugin_test SOURCES LqrDoubleIntegratorPlugin_test.cpp LABELS harness)
 add_dependencies(harness_LqrDoubleIntegratorPlugin_test kinosteer_system_lqr_double_integrator)
