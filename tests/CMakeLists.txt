@@ -28,11 +28,12 @@ add_library(kinosteer_test_support INTERFACE)
 target_include_directories(kinosteer_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(kinosteer_test_support INTERFACE GTest::gtest kinosteer_harness)
 
-# Every area folder with a CMakeLists.txt registers its own tests.
+# Every area folder with a CMakeLists.txt registers its own tests (fuzz/ is the separate
+# clang build of -DKINOSTEER_FUZZ=ON, added by the top-level CMakeLists.txt).
 file(GLOB _kinosteer_test_areas LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*")
 list(SORT _kinosteer_test_areas)
 foreach(_area IN LISTS _kinosteer_test_areas)
-  if(IS_DIRECTORY "${_area}" AND EXISTS "${_area}/CMakeLists.txt" AND NOT _area MATCHES "/consumer$")
+  if(IS_DIRECTORY "${_area}" AND EXISTS "${_area}/CMakeLists.txt" AND NOT _area MATCHES "/(consumer|fuzz)$")
     add_subdirectory("${_area}")
   endif()
 endforeach()
