@@ -183,7 +183,7 @@ namespace kinosteer::harness
         const double v = requireNumber(section, key);
         if (v != std::floor(v) || v < 0 || v > 1e9)
             throw ConfigError(where(*find(section, key)) + ": key '" + key + "': '" + find(section, key)->value +
-                              "' is not a whole number >= 0");
+                              "' is not a whole number in [0, 1000000000]");
         return static_cast<long>(v);
     }
 

@@ -69,7 +69,12 @@ TEST(IniConfig, ErrorsNameFileAndLine)
     EXPECT_EQ(errorOf([] { IniConfig::parse("[benchmark]\n", "g.cfg").requireNumber("benchmark", "time_limit"); }),
               "g.cfg: missing key 'time_limit' in [benchmark]");
     EXPECT_EQ(errorOf([] { IniConfig::parse("[b]\nrun_count = 2.5\n", "h.cfg").integer("b", "run_count", 1); }),
-              "h.cfg:2: key 'run_count': '2.5' is not a whole number >= 0");
+              "h.cfg:2: key 'run_count': '2.5' is not a whole number in [0, 1000000000]");
+    // A value past the range names it (rather than wrapping or saturating).
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[b]\nseed = 4294967296\n", "h.cfg").integer("b", "seed", 1); }),
+              "h.cfg:2: key 'seed': '4294967296' is not a whole number in [0, 1000000000]");
+    EXPECT_EQ(errorOf([] { IniConfig::parse("[b]\nx = 1e400\n", "h.cfg").requireNumber("b", "x"); }),
+              "h.cfg:2: key 'x': '1e400' is not a number");
     EXPECT_EQ(errorOf([] { IniConfig::load("/nonexistent/x.cfg"); }).rfind("/nonexistent/x.cfg: cannot open", 0), 0u);
 }
 
@@ -109,6 +114,15 @@ TEST(IniConfig, FollowsBoostProgramOptionsRules)
     // A NUL byte cuts nothing short silently.
     EXPECT_EQ(errorOf([] { IniConfig::parse(std::string("[b]\nx = 0.1\0zz\n", 16), "n.cfg"); }),
               "n.cfg:2: the line holds a NUL byte");
+    // Only at the start of the file: a BOM elsewhere is text (here, not 'key = value').
+    const IniConfig bom2 = IniConfig::parse("[problem]\n\xEF\xBB\xBFname = m\n", "bom2.cfg");
+    EXPECT_FALSE(bom2.has("problem", "name"));
+    EXPECT_TRUE(bom2.has("problem", "\xEF\xBB\xBFname"));
+    // A NUL in a key, in a comment, or on the last line without a newline is refused too.
+    EXPECT_EQ(errorOf([] { IniConfig::parse(std::string("[b]\n# c\0\n", 9), "n2.cfg"); }),
+              "n2.cfg:2: the line holds a NUL byte");
+    EXPECT_EQ(errorOf([] { IniConfig::parse(std::string("[b]\nx = 1\0", 10), "n3.cfg"); }),
+              "n3.cfg:2: the line holds a NUL byte");
 }
 
 TEST(IniConfig, PlannerLinesRepeatOtherKeysDoNot)
