@@ -11,6 +11,10 @@ namespace kinosteer::collision
 {
     namespace
     {
+        /// The largest |coordinate| or size of a start, goal, volume or obstacle: beyond it
+        /// the workspace's doubles no longer resolve a robot's size (README, limits).
+        constexpr double kMaxCoordinate = 1e9;
+
         double number(const std::map<std::string, std::string> &keys, const std::string &key,
                       const std::string &source)
         {
@@ -23,6 +27,9 @@ namespace kinosteer::collision
                 throw std::invalid_argument(source + ": '" + key + " = " + it->second + "' is not a number");
             if (parsed == ParsedNumber::NotFinite)
                 throw std::invalid_argument(source + ": '" + key + " = " + it->second + "' is not finite");
+            if (!(std::fabs(v) <= kMaxCoordinate))
+                throw std::invalid_argument(source + ": '" + key + " = " + it->second +
+                                            "' is out of range: coordinates are finite with |value| <= 1e9");
             return v;
         }
     }  // namespace
@@ -74,6 +81,17 @@ namespace kinosteer::collision
         else
             throw std::invalid_argument("config '" + problem.configPath +
                                         "': [problem] has neither 'world' nor 'world.primitives'");
+        if (const auto e = w.extent();
+            e && !(std::fabs(e->xmin) <= kMaxCoordinate && std::fabs(e->ymin) <= kMaxCoordinate &&
+                   std::fabs(e->xmax) <= kMaxCoordinate && std::fabs(e->ymax) <= kMaxCoordinate))
+        {
+            const bool inline_ = problem.keys.count("world.primitives") != 0;
+            throw GeometryError((problem.configPath.empty() ? std::string("<config>") : problem.configPath) +
+                                " [problem] " + (inline_ ? "world.primitives" : "world = " + problem.keys.at("world")) +
+                                ": an obstacle reaches out to (" + formatDouble(e->xmin) + ", " + formatDouble(e->ymin) +
+                                ") – (" + formatDouble(e->xmax) + ", " + formatDouble(e->ymax) +
+                                "): obstacle coordinates and sizes must be finite with |value| <= 1e9");
+        }
         if (problem.bounds)
             w.setBounds(*problem.bounds);
         return w;

@@ -12,6 +12,8 @@
 #include <map>
 #include <sstream>
 
+#include "detail/Parse.h"
+
 namespace kinosteer::harness
 {
     namespace
@@ -145,6 +147,18 @@ namespace kinosteer::harness
             return v;
         }
 
+        /// A number of @p key in @p section in (0, @p max] (when given), the range in the error.
+        std::optional<double> positiveUpTo(const IniConfig &cfg, const std::string &section, const std::string &key,
+                                           double max, const std::string &unit)
+        {
+            const auto v = positive(cfg, section, key);
+            if (v && *v > max)
+                throw ConfigError(cfg.where(*cfg.find(section, key)) + ": " + key + " = " + cfg.find(section, key)->value +
+                                  " is out of range: use a number in (0, " +
+                                  std::to_string(static_cast<long>(max)) + "] " + unit);
+            return v;
+        }
+
         /// "FILE:LINE" of section.key, or "FILE" when the key is not given.
         std::string whereOf(const IniConfig &cfg, const std::string &section, const std::string &key)
         {
@@ -180,7 +194,22 @@ namespace kinosteer::harness
                 if (!item.empty())
                     extra.push_back(item);
             const collision::ResourceResolver resolver = planar.resolver(extra);
-            collision::World world = collision::loadWorld(planar, resolver);
+            collision::World world;
+            try
+            {
+                world = collision::loadWorld(planar, resolver);
+            }
+            catch (const collision::GeometryError &e)
+            {
+                // The world text's messages name "CONFIG [problem] world.primitives[:ITEM]":
+                // name the config line too.
+                const std::string prefix = cfg.path() + " [problem] world.primitives";
+                const std::string what = e.what();
+                if (cfg.has("problem", "world.primitives") && what.rfind(prefix, 0) == 0)
+                    throw ConfigError(whereOf(cfg, "problem", "world.primitives") + ": world.primitives" +
+                                      what.substr(prefix.size()));
+                throw;
+            }
             collision::Footprint robot = collision::loadFootprint(planar, resolver);
             pb.checker = std::make_shared<collision::CollisionChecker>(world, robot, planar.bounds);
             pb.start = planar.start;
@@ -296,8 +325,10 @@ namespace kinosteer::harness
                 else
                     throw ConfigError(cfg.where(*cfg.find("benchmark", "connections")) + ": unknown connection mode '" +
                                       item + "' (sampled, analytical)");
-                if (std::find(pb.modes.begin(), pb.modes.end(), m) == pb.modes.end())
-                    pb.modes.push_back(m);
+                if (std::find(pb.modes.begin(), pb.modes.end(), m) != pb.modes.end())
+                    throw ConfigError(cfg.where(*cfg.find("benchmark", "connections")) + ": connections = " + conn +
+                                      ": mode '" + item + "' is given twice (list each of sampled, analytical once)");
+                pb.modes.push_back(m);
             }
         }
 
@@ -306,17 +337,41 @@ namespace kinosteer::harness
         void readBenchmarkSection(const IniConfig &cfg, const ProblemOverrides &opt, Problem &pb,
                                   std::vector<std::string> &warnings)
         {
-            pb.timeLimit = positive(cfg, "benchmark", "time_limit").value_or(10.0);
+            pb.timeLimit = positiveUpTo(cfg, "benchmark", "time_limit", kMaxTimeLimit, "seconds").value_or(10.0);
             if (opt.timeLimit > 0)
+            {
+                if (!(opt.timeLimit <= kMaxTimeLimit))
+                    throw ConfigError("--time-limit " + formatDouble(opt.timeLimit) +
+                                      " is out of range: use a number in (0, " + std::to_string(static_cast<long>(kMaxTimeLimit)) +
+                                      "] seconds");
                 pb.timeLimit = opt.timeLimit;
+            }
             pb.memLimit = cfg.number("benchmark", "mem_limit", 0.0);
-            if (pb.memLimit < 0)
-                throw ConfigError(cfg.where(*cfg.find("benchmark", "mem_limit")) + ": mem_limit must be >= 0 (MB)");
+            if (!(pb.memLimit >= 0 && pb.memLimit <= kMaxMemLimit))
+                throw ConfigError(cfg.where(*cfg.find("benchmark", "mem_limit")) + ": mem_limit = " +
+                                  cfg.find("benchmark", "mem_limit")->value +
+                                  " is out of range: use a number in [0, " + std::to_string(static_cast<long>(kMaxMemLimit)) +
+                                  "] MB (0: no limit)");
             if (pb.memLimit > 0 && !kEnforceMemoryLimit)
                 warnings.push_back("mem_limit is not enforced in this AddressSanitizer build");
-            pb.runCount = static_cast<unsigned int>(cfg.integer("benchmark", "run_count", 10));
+            const std::string runRange = "use a whole number in [1, " + std::to_string(kMaxRunCount) + "]";
+            if (const IniEntry *e = cfg.find("benchmark", "run_count"))
+            {
+                double v = 0.0;
+                cfg.use("benchmark", "run_count");
+                if (parseDouble(e->value, v) != ParsedNumber::Ok || v != std::floor(v) || v < 1 ||
+                    v > static_cast<double>(kMaxRunCount))
+                    throw ConfigError(cfg.where(*e) + ": run_count = " + e->value + " is out of range: " + runRange);
+                pb.runCount = static_cast<unsigned int>(v);
+            }
+            else
+                pb.runCount = 10;
             if (opt.runCount >= 0)
+            {
+                if (opt.runCount < 1 || opt.runCount > kMaxRunCount)
+                    throw ConfigError("--run-count " + std::to_string(opt.runCount) + " is out of range: " + runRange);
                 pb.runCount = static_cast<unsigned int>(opt.runCount);
+            }
             pb.seed = static_cast<unsigned long>(cfg.integer("benchmark", "seed", 1));
             if (opt.seed >= 0)
                 pb.seed = static_cast<unsigned long>(opt.seed);
@@ -363,7 +418,7 @@ namespace kinosteer::harness
         if (!cfg.hasSection("problem"))
             throw ConfigError(cfg.path() + ": missing [problem] section");
         pb.configPath = cfg.path();
-        pb.name = cfg.string("problem", "name", "kinosteer");
+        pb.name = problemName(cfg);
         std::map<std::string, double> keyDefaults;
         const std::string system = resolveSystem(cfg, pb, keyDefaults, warnings);
         for (const char *k : {"start.z", "goal.z", "start.axis.x", "goal.axis.x", "volume.min.z"})
@@ -398,14 +453,47 @@ namespace kinosteer::harness
         return pb;
     }
 
+    std::string badNameReason(const std::string &name)
+    {
+        if (name.empty())
+            return "is empty (it names the output files: give a name)";
+        if (name.size() > kMaxNameLength)
+            return "is " + std::to_string(name.size()) + " bytes long: use at most " + std::to_string(kMaxNameLength);
+        if (name[0] == '.')
+            return "starts with '.': the output files would be hidden or outside the output folder";
+        for (const char c : name)
+        {
+            if (c == '/')
+                return "holds a '/': it names files in the output folder, not a path";
+            if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+                return "holds a control character (byte " + std::to_string(static_cast<unsigned char>(c)) + ")";
+        }
+        return {};
+    }
+
+    std::string problemName(const IniConfig &cfg)
+    {
+        const IniEntry *e = cfg.find("problem", "name");
+        if (!e)
+            return "kinosteer";
+        const std::string name = cfg.requireString("problem", "name");
+        const std::string reason = badNameReason(name);
+        if (!reason.empty())
+            throw ConfigError(cfg.where(*e) + ": name = '" + name + "' " + reason +
+                              " (a name is 1 to " + std::to_string(kMaxNameLength) +
+                              " bytes, no '/', no control character, not starting with '.')");
+        return name;
+    }
+
     collision::PlanarProblem readPlanarProblem(const IniConfig &cfg)
     {
         std::map<std::string, std::string> keys;
         for (const IniEntry *e : cfg.section("problem"))
             keys[e->key] = e->value;
         for (const char *k : kGeometryNumbers)
-            if (cfg.has("problem", k))
-                cfg.requireNumber("problem", k);
+            if (cfg.has("problem", k) && !(std::fabs(cfg.requireNumber("problem", k)) <= 1e9))
+                throw ConfigError(cfg.where(*cfg.find("problem", k)) + ": " + k + " = " + cfg.find("problem", k)->value +
+                                  " is out of range: coordinates are finite with |value| <= 1e9");
         try
         {
             return collision::planarProblemFromKeys(std::move(keys), cfg.path(), cfg.path());

@@ -91,6 +91,27 @@ namespace kinosteer::harness
         bool strict{false};        ///< an unknown planner name is an error
     };
 
+    /// The limits a config or the command line can rely on (README, "Limits you can rely on").
+    /// time_limit is in (0, kMaxTimeLimit] seconds.
+    inline constexpr double kMaxTimeLimit = 1e6;
+    /// mem_limit is in [0, kMaxMemLimit] MB (0: no limit).
+    inline constexpr double kMaxMemLimit = 1e7;
+    /// run_count (and --run-count) is in [1, kMaxRunCount].
+    inline constexpr long kMaxRunCount = 1000000;
+    /// --shard K/N needs 0 <= K < N <= kMaxShardCount.
+    inline constexpr long kMaxShardCount = 1000000;
+    /// [problem] name is at most this many bytes (it names the output files).
+    inline constexpr std::size_t kMaxNameLength = 200;
+
+    /// Why @p name cannot name the output files (empty when it can): it must be non-empty,
+    /// at most kMaxNameLength bytes, not start with '.', and hold no '/' and no control
+    /// character (NUL, tab, newline, DEL, …).
+    std::string badNameReason(const std::string &name);
+
+    /// [problem] name of @p config (default "kinosteer"), checked with badNameReason.
+    /// @throws ConfigError "FILE:LINE: name = '…' …" naming the rule it breaks.
+    std::string problemName(const IniConfig &config);
+
     /// The problem of @p config; notes go to @p warnings.
     /// @throws ConfigError naming FILE:LINE for any bad key or value, a start or goal in
     ///         collision, an unknown system; loader errors for missing meshes.

@@ -15,11 +15,13 @@
 #include <iostream>
 #include <iterator>
 #include <string>
+#include <vector>
 
 #include "harness/BenchmarkRunner.h"
 #include "harness/LogMerge.h"
 #include "harness/Planners.h"
 #include "harness/PluginLoader.h"
+#include "harness/ProblemBuilder.h"
 #include "harness/Report.h"
 #include "detail/Parse.h"
 #include "CommandLine.h"
@@ -56,6 +58,70 @@ namespace
             usage(opt + " needs a whole number >= 0, got '" + v + "'");
         return n;
     }
+
+    /// A whole number option in [@p lo, @p hi]; a usage error naming the range otherwise.
+    long bounded(const std::string &opt, const std::string &v, long lo, long hi)
+    {
+        long n = -1;
+        if (!kinosteer::parseInteger(v, n) || n < lo || n > hi)
+            usage(opt + " needs a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got '" +
+                  v + "'");
+        return n;
+    }
+
+    /// Checks that files can be written in @p dir before anything is planned: creates it (and
+    /// its missing parents), writes and removes a probe file. Returns the folders it created,
+    /// deepest first, so that removeCreated can take them away again.
+    std::vector<std::filesystem::path> probeOutput(const std::string &dir)
+    {
+        namespace fs = std::filesystem;
+        std::vector<fs::path> created;
+        std::error_code ec;
+        fs::path p = fs::absolute(fs::path(dir), ec).lexically_normal();
+        if (ec)
+            throw std::runtime_error("--output " + dir + ": " + ec.message());
+        for (fs::path q = p; !q.empty() && !fs::exists(q, ec); q = q.parent_path())
+        {
+            created.push_back(q);
+            if (q == q.parent_path())
+                break;
+        }
+        fs::create_directories(p, ec);
+        if (ec || !fs::is_directory(p))
+        {
+            const std::string why = ec ? ec.message() : std::string("it is not a folder");
+            for (const auto &c : created)
+                fs::remove(c, ec);
+            throw std::runtime_error("output folder " + dir + " cannot be created: " + why);
+        }
+        const fs::path probe = p / (".kinosteer-probe-" + std::to_string(getpid()));
+        {
+            errno = 0;
+            std::ofstream out(probe);
+            out << "probe\n";
+            out.close();
+            const bool ok = static_cast<bool>(out);
+            const int err = errno != 0 ? errno : EIO;
+            fs::remove(probe, ec);
+            if (!ok)
+            {
+                for (const auto &c : created)
+                    fs::remove(c, ec);
+                throw std::runtime_error("output folder " + dir + " is not writable: " + std::strerror(err));
+            }
+        }
+        return created;
+    }
+
+    /// Removes the folders probeOutput created, where they are still empty.
+    void removeCreated(const std::vector<std::filesystem::path> &created)
+    {
+        std::error_code ec;
+        for (const auto &c : created)
+            if (std::filesystem::is_empty(c, ec) && !ec)
+                std::filesystem::remove(c, ec);
+    }
+
     /// --list-systems: every plugin found, with its description.
     int listSystems(const std::string &pluginPath)
     {
@@ -160,7 +226,7 @@ int main(int argc, char **argv)
     opt.resourcePath = args.get("resource-path", opt.resourcePath);
     opt.pluginPath = args.get("plugin-path", opt.pluginPath);
     if (args.has("run-count"))
-        opt.runCount = number("--run-count", args.require("run-count"));
+        opt.runCount = bounded("--run-count", args.require("run-count"), 1, kMaxRunCount);
     if (args.has("seed"))
         opt.seed = number("--seed", args.require("seed"));
     if (args.has("jobs"))
@@ -180,8 +246,10 @@ int main(int argc, char **argv)
     if (args.has("time-limit"))
     {
         const std::string v = args.require("time-limit");
-        if (kinosteer::parseDouble(v, opt.timeLimit) != kinosteer::ParsedNumber::Ok || !(opt.timeLimit > 0))
-            usage("--time-limit needs a number > 0, got '" + v + "'");
+        if (kinosteer::parseDouble(v, opt.timeLimit) != kinosteer::ParsedNumber::Ok || !(opt.timeLimit > 0) ||
+            opt.timeLimit > kMaxTimeLimit)
+            usage("--time-limit needs a number of seconds in (0, " + std::to_string(static_cast<long>(kMaxTimeLimit)) +
+                  "], got '" + v + "'");
     }
     if (args.has("shard"))
     {
@@ -189,10 +257,13 @@ int main(int argc, char **argv)
         const auto slash = v.find('/');
         if (slash == std::string::npos)
             usage("--shard needs K/N, got '" + v + "'");
-        opt.shardIndex = static_cast<unsigned int>(number("--shard", v.substr(0, slash)));
-        opt.shardCount = static_cast<unsigned int>(number("--shard", v.substr(slash + 1)));
-        if (opt.shardCount == 0 || opt.shardIndex >= opt.shardCount)
-            usage("--shard K/N needs 0 <= K < N, got '" + v + "'");
+        long k = -1, n = -1;
+        if (!kinosteer::parseInteger(v.substr(0, slash), k) || !kinosteer::parseInteger(v.substr(slash + 1), n) ||
+            n < 1 || n > kMaxShardCount || k < 0 || k >= n)
+            usage("--shard K/N needs whole numbers 0 <= K < N <= " + std::to_string(kMaxShardCount) + ", got '" + v +
+                  "'");
+        opt.shardIndex = static_cast<unsigned int>(k);
+        opt.shardCount = static_cast<unsigned int>(n);
     }
     try
     {
@@ -213,7 +284,7 @@ int main(int argc, char **argv)
     try
     {
         const IniConfig cfg = IniConfig::load(config);
-        const std::string name = cfg.string("problem", "name", "kinosteer");
+        const std::string name = problemName(cfg);
         if (output.empty())
         {
             // OMPL.app's rule: [benchmark] output is a folder relative to the config's folder.
@@ -225,7 +296,20 @@ int main(int argc, char **argv)
             else
                 output = (std::filesystem::path(cfg.directory()) / fromConfig).lexically_normal().string();
         }
-        BenchmarkResult result = runBenchmark(cfg, opt);
+        // A folder that cannot be written is found before anything is planned (and by --check).
+        const std::vector<std::filesystem::path> created = probeOutput(output);
+        BenchmarkResult result;
+        try
+        {
+            result = runBenchmark(cfg, opt);
+        }
+        catch (...)
+        {
+            removeCreated(created);
+            throw;
+        }
+        if (opt.checkOnly)
+            removeCreated(created);
         // The config's identity, so that kinosteer_report --merge refuses shards of other configs.
         {
             std::ifstream in(config, std::ios::binary);

@@ -14,11 +14,21 @@ add_dependencies(harness_ResultCollector_test kinosteer_system_dubins)
 
 # kinosteer_benchmark on bad input: a clear message naming file:line or key, exit 1, no output.
 set(_tiny "${CMAKE_CURRENT_SOURCE_DIR}/data/tiny.cfg")
+# Extra arguments go to kinosteer_benchmark, but -DNAME=VALUE ones to run_harness_case.cmake.
 function(kinosteer_harness_case name from to rc regex)
+  set(_extra)
+  set(_defines)
+  foreach(_a IN LISTS ARGN)
+    if(_a MATCHES "^-D")
+      list(APPEND _defines "${_a}")
+    else()
+      list(APPEND _extra "${_a}")
+    endif()
+  endforeach()
   add_test(NAME harness_bad_${name}
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DBASE=${_tiny}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/bad_${name} "-DFROM=${from}" "-DTO=${to}" -DEXPECT_RC=${rc}
-      "-DEXPECT_STDERR=${regex}" "-DEXTRA=${ARGN}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_harness_case.cmake)
+      "-DEXPECT_STDERR=${regex}" "-DEXTRA=${_extra}" ${_defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_harness_case.cmake)
   set_tests_properties(harness_bad_${name} PROPERTIES LABELS harness ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 endfunction()
 if(TARGET kinosteer_benchmark)
@@ -46,10 +56,46 @@ if(TARGET kinosteer_benchmark)
   kinosteer_harness_case(negative_radius "turningradius = 1.0" "turningradius = -1" 1 "case.cfg:5: key 'turningradius' must be a finite number > 0, got -1")
   kinosteer_harness_case(dynamic_car "system = dubins" "control = dynamic_car" 1 "control = dynamic_car is an OMPL.app system Kinosteer does not support")
   kinosteer_harness_case(bad_mode "seed = 3" "seed = 3\nconnections = sampled,magic" 1 "unknown connection mode 'magic'")
+  # Issue 14: values past the documented limits (README, "Limits you can rely on"), names
+  # that cannot name files, BOM and NUL bytes, duplicate modes, unwritable output folders.
+  kinosteer_harness_case(time_limit_huge "time_limit = 0.5" "time_limit = 1e300" 1 "case.cfg:21: time_limit = 1e300 is out of range: use a number in \\(0, 1000000\\] seconds" --check)
+  kinosteer_harness_case(mem_limit_huge "time_limit = 0.5" "time_limit = 0.5\nmem_limit = 2e13" 1 "case.cfg:22: mem_limit = 2e13 is out of range: use a number in \\[0, 10000000\\] MB \\(0: no limit\\)" --check)
+  kinosteer_harness_case(run_count_huge "run_count = 2" "run_count = 1000000000" 1 "case.cfg:22: run_count = 1000000000 is out of range: use a whole number in \\[1, 1000000\\]" --check)
+  kinosteer_harness_case(run_count_zero "run_count = 2" "run_count = 0" 1 "case.cfg:22: run_count = 0 is out of range: use a whole number in \\[1, 1000000\\]" --check)
+  kinosteer_harness_case(box_huge "box 0 5 1 2" "box 0 5 1 1e155" 1 "case.cfg:6: world.primitives: an obstacle reaches out to .*: obstacle coordinates and sizes must be finite with \\|value\\| <= 1e9" --check)
+  kinosteer_harness_case(box_not_a_number "box 0 5 1 2" "box 0 5 1 zz" 1 "case.cfg:6: world.primitives:2: .zz. is not a number in .box." --check)
+  kinosteer_harness_case(start_huge "start.x = -5" "start.x = -5e10" 1 "case.cfg:8: start.x = -5e10 is out of range: coordinates are finite with \\|value\\| <= 1e9" --check)
+  kinosteer_harness_case(nul_byte "seed = 3" "seed = 3" 1 "case.cfg:14: the line holds a NUL byte" --check "-DNUL_AFTER=goal_tolerance = 0.1")
+  kinosteer_harness_case(bom_accepted "seed = 3" "seed = 3" 0 ".*" --check -DPREFIX_BOM=1 "-DEXPECT_STDOUT=case.cfg: OK, ")
+  kinosteer_harness_case(name_escapes "name = tiny" "name = ../escaped" 1 "case.cfg:3: name = '../escaped' starts with '.'")
+  kinosteer_harness_case(name_slash "name = tiny" "name = a/b" 1 "case.cfg:3: name = 'a/b' holds a '/': it names files in the output folder, not a path")
+  kinosteer_harness_case(name_empty "name = tiny" "name =" 1 "case.cfg:3: name = '' is empty")
+  string(REPEAT "n" 300 _long_name)
+  kinosteer_harness_case(name_long "name = tiny" "name = ${_long_name}" 1 "case.cfg:3: name = 'n+' is 300 bytes long: use at most 200")
+  kinosteer_harness_case(name_control "name = tiny" "name = a\tb" 1 "case.cfg:3: name = 'a\tb' holds a control character \\(byte 9\\)")
+  kinosteer_harness_case(connections_twice "seed = 3" "seed = 3\nconnections = sampled,sampled" 1 "case.cfg:24: connections = sampled,sampled: mode 'sampled' is given twice")
+  function(kinosteer_cli_case name rc regex)
+    add_test(NAME harness_cli_${name} COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@${_tiny}@@--quiet@@${ARGN}"
+             -DEXPECT_RC=${rc} "-DEXPECT_STDERR=${regex}" -P ${KINOSTEER_CLI_CHECK})
+    set_tests_properties(harness_cli_${name} PROPERTIES LABELS harness ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+  endfunction()
+  kinosteer_cli_case(time_limit_huge 2 "--time-limit needs a number of seconds in \\(0, 1000000\\], got '1e10'" --time-limit@@1e10)
+  kinosteer_cli_case(time_limit_inf 2 "--time-limit needs a number of seconds in \\(0, 1000000\\], got 'inf'" --time-limit@@inf)
+  kinosteer_cli_case(run_count_huge 2 "--run-count needs a whole number in \\[1, 1000000\\], got '4294967296'" --run-count@@4294967296)
+  kinosteer_cli_case(shard_huge 2 "--shard K/N needs whole numbers 0 <= K < N <= 1000000, got '4294967296/4294967297'" --shard@@4294967296/4294967297)
+  kinosteer_cli_case(output_proc 1 "output folder /proc/x cannot be created" --check@@--output@@/proc/x)
+  kinosteer_cli_case(output_is_file 1 "output folder ${_tiny} cannot be created" --check@@--output@@${_tiny})
+  # The output folder is found unwritable before planning (a read-only parent; not as root,
+  # who writes anywhere), and --check leaves no folder behind.
+  add_test(NAME harness_output_folder
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DCONFIG=${_tiny}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output_folder -P ${CMAKE_CURRENT_SOURCE_DIR}/output_folder.cmake)
+  set_tests_properties(harness_output_folder PROPERTIES LABELS harness ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+
   add_test(NAME harness_missing_config COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@/nonexistent/x.cfg
            -DEXPECT_RC=1 "-DEXPECT_STDERR=/nonexistent/x.cfg: cannot open config file" -P ${KINOSTEER_CLI_CHECK})
   add_test(NAME harness_bad_shard COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@${_tiny}@@--shard@@3/2
-           -DEXPECT_RC=2 "-DEXPECT_STDERR=--shard K/N needs 0 <= K < N" -P ${KINOSTEER_CLI_CHECK})
+           -DEXPECT_RC=2 "-DEXPECT_STDERR=--shard K/N needs whole numbers 0 <= K < N <= 1000000, got .3/2." -P ${KINOSTEER_CLI_CHECK})
 
   # The listings the README offers.
   add_test(NAME harness_list_systems COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@--list-systems

@@ -1,15 +1,43 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Runs kinosteer_benchmark on a config built from tiny.cfg with one line replaced or added,
 # and checks the exit code, the message, and that no output was left behind on failure.
-#   -DBENCH=exe -DBASE=tiny.cfg -DWORK=dir -DEDIT="s/old/new/" or -DAPPEND="[problem]key=value"
-#   -DEXPECT_RC=1 -DEXPECT_STDERR=regex
+#   -DBENCH=exe -DBASE=tiny.cfg -DWORK=dir -DFROM=old -DTO=new
+#   -DEXPECT_RC=1 -DEXPECT_STDERR=regex [-DEXPECT_STDOUT=regex]
+#   -DPREFIX_BOM=1: the config starts with a UTF-8 byte order mark (EF BB BF)
+#   -DNUL_AFTER=text: a NUL byte follows the first occurrence of text in the config
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 file(READ "${BASE}" text)
 if(DEFINED FROM)
   string(REPLACE "${FROM}" "${TO}" text "${text}")
 endif()
-file(WRITE "${WORK}/case.cfg" "${text}")
+# CMake strings cannot hold a NUL byte, and printf writes the bytes CMake cannot.
+set(parts)
+if(PREFIX_BOM)
+  execute_process(COMMAND printf "\\357\\273\\277" OUTPUT_FILE "${WORK}/bom.bin")
+  list(APPEND parts "${WORK}/bom.bin")
+endif()
+if(DEFINED NUL_AFTER)
+  string(FIND "${text}" "${NUL_AFTER}" at)
+  if(at LESS 0)
+    message(FATAL_ERROR "NUL_AFTER '${NUL_AFTER}' is not in the config")
+  endif()
+  string(LENGTH "${NUL_AFTER}" n)
+  math(EXPR at "${at} + ${n}")
+  string(SUBSTRING "${text}" 0 ${at} head)
+  string(SUBSTRING "${text}" ${at} -1 tail)
+  file(WRITE "${WORK}/head.txt" "${head}")
+  file(WRITE "${WORK}/tail.txt" "${tail}")
+  execute_process(COMMAND printf "\\000" OUTPUT_FILE "${WORK}/nul.bin")
+  list(APPEND parts "${WORK}/head.txt" "${WORK}/nul.bin" "${WORK}/tail.txt")
+else()
+  file(WRITE "${WORK}/text.txt" "${text}")
+  list(APPEND parts "${WORK}/text.txt")
+endif()
+execute_process(COMMAND "${CMAKE_COMMAND}" -E cat ${parts} OUTPUT_FILE "${WORK}/case.cfg" RESULT_VARIABLE catrc)
+if(NOT catrc EQUAL 0)
+  message(FATAL_ERROR "cannot write ${WORK}/case.cfg")
+endif()
 execute_process(COMMAND "${BENCH}" "${WORK}/case.cfg" --output "${WORK}/out" --quiet ${EXTRA}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
@@ -17,6 +45,9 @@ if(NOT "${rc}" STREQUAL "${EXPECT_RC}")
 endif()
 if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}':\n${err}")
+endif()
+if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_STDOUT}':\n${out}")
 endif()
 if(NOT EXPECT_RC STREQUAL "0" AND EXISTS "${WORK}/out")
   message(FATAL_ERROR "a failed run left output behind in ${WORK}/out")
