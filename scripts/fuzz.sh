@@ -7,14 +7,15 @@
 # longer). Exits non-zero on any finding (crash, abort, sanitizer report, leak, timeout) and
 # prints the reproducer path; replay one with `build-fuzz/tests/fuzz/TARGET REPRODUCER`.
 # Environment: KINOSTEER_FUZZ_BUILD (build dir, default ROOT/build-fuzz), KINOSTEER_FUZZ_OUT
-# (where corpora and findings go, default a fresh temporary folder), JOBS (default 2).
+# (where corpora and findings go, default a fresh temporary folder), JOBS (default 2),
+# KINOSTEER_FUZZ_TARGETS (a blank-separated subset of the targets).
 set -euo pipefail
 seconds="${1:-10}"
 case "$seconds" in ''|*[!0-9]*) echo "usage: $0 [SECONDS_PER_TARGET]" >&2; exit 2;; esac
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${KINOSTEER_FUZZ_BUILD:-$root/build-fuzz}"
 jobs="${JOBS:-2}"
-targets=(fuzz_config fuzz_log fuzz_sidecar fuzz_matrix fuzz_number fuzz_primitives)
+read -r -a targets <<<"${KINOSTEER_FUZZ_TARGETS:-fuzz_config fuzz_log fuzz_sidecar fuzz_record fuzz_matrix fuzz_number fuzz_primitives}"
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
 if [ ! -f "$build/CMakeCache.txt" ]; then

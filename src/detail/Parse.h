@@ -57,7 +57,11 @@ namespace kinosteer
                 const bool minus = p != last && *p == '-';
                 long e = 0;
                 const auto r = std::from_chars(p != last && *p == '+' ? p + 1 : p, last, e);
-                exponent = r.ec == std::errc() ? e : (minus ? -1000000 : 1000000);
+                // Clamped far beyond any double's range but far from long's, so that adding
+                // the magnitude (at most 4 × the text's length) cannot overflow.
+                constexpr long kBeyond = 1000000000000000L;
+                exponent = r.ec == std::errc() ? (e > kBeyond ? kBeyond : e < -kBeyond ? -kBeyond : e)
+                                               : (minus ? -kBeyond : kBeyond);
             }
             return (hex ? 4 * magnitude : magnitude) + exponent < 0;
         }

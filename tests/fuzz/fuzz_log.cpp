@@ -3,6 +3,7 @@
 // through writeLog and readLog again (the round trip must hold: a log readLog accepted and
 // writeLog wrote reads back to the same text). LogFormatError is the documented answer to
 // bad input; anything else escaping, or a failed round trip, is a finding.
+#include <cstdio>
 #include <cstdlib>
 #include <sstream>
 #include <string>

@@ -4,9 +4,11 @@
 // answer. They also run under the sanitizers as kinosteer_fuzz_regressions in a fuzz build.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 #include <string>
 
+#include "detail/Parse.h"
 #include "harness/BenchmarkLogReader.h"
 #include "harness/Report.h"
 
@@ -71,4 +73,30 @@ TEST(FuzzRegressions, SidecarPolygonStillReads)
     ASSERT_EQ(s.drawing.polygons.size(), 1u);
     EXPECT_EQ(s.drawing.polygons[0].size(), 3u);
     EXPECT_EQ(s.drawing.polygons[0][1][0], 1.0);
+}
+
+// fuzz_number: "3.51e9223372036854775807" (found by the fuzzer) overflowed the order of
+// magnitude (1 + LONG_MAX, undefined behaviour) in the underflow test of parseDouble; where
+// it wrapped, a number far too large read as 0 instead of NotANumber.
+TEST(FuzzRegressions, NumberWithExtremeExponentIsNotMisreadAsZero)
+{
+    double v = 42.0;
+    EXPECT_EQ(kinosteer::parseDouble("3.51e9223372036854775807", v), kinosteer::ParsedNumber::NotANumber);
+    EXPECT_EQ(kinosteer::parseDouble("-3.51e+9223372036854775807", v), kinosteer::ParsedNumber::NotANumber);
+    EXPECT_EQ(kinosteer::parseDouble("12e99999999999999999999", v), kinosteer::ParsedNumber::NotANumber);
+    EXPECT_EQ(kinosteer::parseDouble("0x1.8p9223372036854775807", v), kinosteer::ParsedNumber::NotANumber);
+    EXPECT_EQ(v, 42.0);
+    // Too small: signed zero, also with exponents at and beyond long's range.
+    for (const char *tiny : {"0.0001e-9223372036854775808", "5e-9223372036854775807", "1e-99999999999999999999",
+                             "0x0.01p-9223372036854775808"})
+    {
+        v = 42.0;
+        EXPECT_EQ(kinosteer::parseDouble(tiny, v), kinosteer::ParsedNumber::Ok) << tiny;
+        EXPECT_EQ(v, 0.0) << tiny;
+        EXPECT_FALSE(std::signbit(v)) << tiny;
+    }
+    v = 42.0;
+    EXPECT_EQ(kinosteer::parseDouble("-1e-9223372036854775807", v), kinosteer::ParsedNumber::Ok);
+    EXPECT_EQ(v, 0.0);
+    EXPECT_TRUE(std::signbit(v));
 }
