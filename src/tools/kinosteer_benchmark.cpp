@@ -230,7 +230,7 @@ int main(int argc, char **argv)
     if (args.has("seed"))
         opt.seed = number("--seed", args.require("seed"));
     if (args.has("jobs"))
-        opt.jobs = static_cast<unsigned int>(std::max(1L, number("--jobs", args.require("jobs"))));
+        opt.jobs = static_cast<unsigned int>(std::max(1L, bounded("--jobs", args.require("jobs"), 0, 4096)));
     listSystemsWanted = args.has("list-systems");
     listKeysOf = args.get("list-keys", "");
     if (args.has("list-keys") && listKeysOf.empty())

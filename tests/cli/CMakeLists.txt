@@ -97,13 +97,13 @@ if(TARGET kinosteer_benchmark)
   # --k=v reaches the same option as --k v: a bad shard is named either way.
   add_test(NAME cli_kinosteer_benchmark_equals_form COMMAND ${CMAKE_COMMAND}
            -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@x.cfg@@--shard=3/2 -DEXPECT_RC=2
-           "-DEXPECT_STDERR=--shard K/N needs 0 <= K < N, got '3/2'" -P ${KINOSTEER_CLI_CHECK})
+           "-DEXPECT_STDERR=--shard K/N needs whole numbers 0 <= K < N <= 1000000, got '3/2'" -P ${KINOSTEER_CLI_CHECK})
   add_test(NAME cli_kinosteer_benchmark_two_configs COMMAND ${CMAKE_COMMAND}
            -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@a.cfg@@b.cfg -DEXPECT_RC=2
            "-DEXPECT_STDERR=more than one config given" -P ${KINOSTEER_CLI_CHECK})
   add_test(NAME cli_kinosteer_benchmark_bad_time COMMAND ${CMAKE_COMMAND}
            -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@x.cfg@@--time-limit=0,5 -DEXPECT_RC=2
-           "-DEXPECT_STDERR=--time-limit needs a number > 0, got '0,5'" -P ${KINOSTEER_CLI_CHECK})
+           "-DEXPECT_STDERR=--time-limit needs a number of seconds in \\(0, 1000000\\], got '0,5'" -P ${KINOSTEER_CLI_CHECK})
   set_tests_properties(cli_kinosteer_benchmark_equals_form cli_kinosteer_benchmark_two_configs
                        cli_kinosteer_benchmark_bad_time PROPERTIES LABELS cli)
 endif()

@@ -83,6 +83,7 @@ if(TARGET kinosteer_benchmark)
   kinosteer_cli_case(time_limit_inf 2 "--time-limit needs a number of seconds in \\(0, 1000000\\], got 'inf'" --time-limit@@inf)
   kinosteer_cli_case(run_count_huge 2 "--run-count needs a whole number in \\[1, 1000000\\], got '4294967296'" --run-count@@4294967296)
   kinosteer_cli_case(shard_huge 2 "--shard K/N needs whole numbers 0 <= K < N <= 1000000, got '4294967296/4294967297'" --shard@@4294967296/4294967297)
+  kinosteer_cli_case(jobs_huge 2 "--jobs needs a whole number in \\[0, 4096\\], got '4294967296'" --jobs@@4294967296)
   kinosteer_cli_case(output_proc 1 "output folder /proc/x cannot be created" --check@@--output@@/proc/x)
   kinosteer_cli_case(output_is_file 1 "output folder ${_tiny} cannot be created" --check@@--output@@${_tiny})
   # The output folder is found unwritable before planning (a read-only parent; not as root,
