@@ -254,17 +254,9 @@ namespace kinosteer::dropin
         return least;
     }
 
-    /// One seeded RRT* run of @p variant on @p car; the user's checker keeps @p margin, the
-    /// footprint validator uses δ = @p delta.
-    inline Outcome plan(const ParkingLot &lot, Car car, Variant variant, std::uint32_t seed, Budget budget,
-                        double margin = kUserMargin, double delta = kUserMargin)
+    /// The car's state space on the lot's bounds: Kinosteer's (@p ours) or OMPL's.
+    inline ob::StateSpacePtr makeCarSpace(const ParkingLot &lot, Car car, bool ours)
     {
-        const auto level = ompl::msg::getLogLevel();
-        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // reseeding after the first run logs an error
-        ompl::RNG::setSeed(seed);
-        ompl::msg::setLogLevel(level);
-
-        const bool ours = variant != Variant::OmplDiscrete;
         ob::StateSpacePtr space;
         if (car == Car::Dubins)
             space = ours ? ob::StateSpacePtr(std::make_shared<DubinsStateSpace>(lot.turningRadius))
@@ -278,6 +270,20 @@ namespace kinosteer::dropin
         bounds.setHigh(0, lot.problem.bounds->xmax);
         bounds.setHigh(1, lot.problem.bounds->ymax);
         space->as<ob::SE2StateSpace>()->setBounds(bounds);
+        return space;
+    }
+
+    /// One seeded RRT* run of @p variant on @p car; the user's checker keeps @p margin, the
+    /// footprint validator uses δ = @p delta.
+    inline Outcome plan(const ParkingLot &lot, Car car, Variant variant, std::uint32_t seed, Budget budget,
+                        double margin = kUserMargin, double delta = kUserMargin)
+    {
+        const auto level = ompl::msg::getLogLevel();
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // reseeding after the first run logs an error
+        ompl::RNG::setSeed(seed);
+        ompl::msg::setLogLevel(level);
+
+        const ob::StateSpacePtr space = makeCarSpace(lot, car, variant != Variant::OmplDiscrete);
 
         og::SimpleSetup ss(space);
         const ob::SpaceInformationPtr &si = ss.getSpaceInformation();

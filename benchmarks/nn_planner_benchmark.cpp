@@ -221,19 +221,7 @@ namespace
         ompl::msg::setLogLevel(level);
         const bool oursSpace = variant != NnVariant::OmplOmpl;
         const bool oursNN = variant == NnVariant::OursOurs;
-        ob::StateSpacePtr space;
-        if (car == Car::Dubins)
-            space = oursSpace ? ob::StateSpacePtr(std::make_shared<DubinsStateSpace>(lot.turningRadius))
-                              : ob::StateSpacePtr(std::make_shared<OmplDubins>(lot.turningRadius));
-        else
-            space = oursSpace ? ob::StateSpacePtr(std::make_shared<ReedsSheppStateSpace>(lot.turningRadius))
-                              : ob::StateSpacePtr(std::make_shared<OmplReedsShepp>(lot.turningRadius));
-        ob::RealVectorBounds bounds(2);
-        bounds.setLow(0, lot.problem.bounds->xmin);
-        bounds.setLow(1, lot.problem.bounds->ymin);
-        bounds.setHigh(0, lot.problem.bounds->xmax);
-        bounds.setHigh(1, lot.problem.bounds->ymax);
-        space->as<ob::SE2StateSpace>()->setBounds(bounds);
+        const ob::StateSpacePtr space = makeCarSpace(lot, car, oursSpace);
         og::SimpleSetup ss(space);
         const ob::SpaceInformationPtr &si = ss.getSpaceInformation();
         ss.setStateValidityChecker(std::make_shared<UserValidityChecker>(si, lot.checker, parking ? kUserMargin : 0.0));

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # Installs what is missing, builds Kinosteer, and runs the whole test suite (ctest) against
-# Debian's OMPL 1.5.2; then builds OMPL 2.0.2 from ../shared/third_party and runs the
-# Release suite against it; then the 1.5.2 suite built with AddressSanitizer +
-# UndefinedBehaviorSanitizer.
-#   bash scripts/test.sh                               # all three
+# Debian's OMPL 1.5.2; fuzzes each parser briefly; builds OMPL 2.0.2 from
+# ../shared/third_party and runs the Release suite against it; then the 1.5.2 suite built
+# with AddressSanitizer + UndefinedBehaviorSanitizer.
+#   bash scripts/test.sh                               # all of it
 #   KINOSTEER_SKIP_OMPL2=1 bash scripts/test.sh        # without the OMPL 2.0.2 pass
 #   KINOSTEER_SKIP_SANITIZE=1 bash scripts/test.sh     # without the sanitizer pass
+#   KINOSTEER_SKIP_FUZZ=1 bash scripts/test.sh         # without the short fuzzing run
 #   KINOSTEER_OMPL2_SOURCE=TARBALL                     # another OMPL 2.x core source tarball
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -29,6 +30,13 @@ phase "API reference (Doxygen, warnings are errors)"
 cmake --build "$root/build" --target docs
 (cd "$root/build" && ctest --output-on-failure -j "$jobs")
 record "OMPL 1.5.2 (Debian), Release: ctest passed"
+
+if [ "${KINOSTEER_SKIP_FUZZ:-0}" != "1" ]; then
+  phase "fuzzing the parsers (libFuzzer, clang; 8 s per target; scripts/fuzz.sh)"
+  phase_start=$SECONDS
+  bash "$root/scripts/fuzz.sh" 8
+  record "fuzzing: no finding"
+fi
 
 if [ "${KINOSTEER_SKIP_OMPL2:-0}" != "1" ]; then
   phase "OMPL 2.0.2: build it, then the Release build and tests against it"
@@ -68,13 +76,16 @@ fi
 if [ "${KINOSTEER_SKIP_SANITIZE:-0}" != "1" ]; then
   phase "ASan+UBSan build and tests (OMPL 1.5.2)"
   phase_start=$SECONDS
+  # -g1: line tables and function names, all a sanitizer report needs, at a fraction of -g's
+  # compile and link time.
   cmake -S "$root" -B "$root/build-sanitize" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DKINOSTEER_SANITIZE=ON \
-        -DKINOSTEER_BUILD_BENCHMARKS=OFF
+        -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DKINOSTEER_BUILD_BENCHMARKS=OFF
   cmake --build "$root/build-sanitize" -j "$jobs"
   # Leaks inside OMPL itself are suppressed by the test programs that trigger them
   # (__lsan_default_suppressions); Kinosteer's own code has none suppressed.
+  # The cluster tests (label cluster) check scheduler integration, not memory: not repeated here.
   (cd "$root/build-sanitize" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-     ctest --output-on-failure -j "$jobs")
+     ctest --output-on-failure -j "$jobs" -LE cluster)
   record "OMPL 1.5.2 (Debian), ASan+UBSan: ctest passed"
 fi
 

@@ -54,20 +54,7 @@ namespace kinosteer::harness
             CStream() { imbue(std::locale::classic()); }
         };
 
-        std::string esc(const std::string &s)
-        {
-            std::string o;
-            for (char c : s)
-                switch (c)
-                {
-                    case '<': o += "&lt;"; break;
-                    case '>': o += "&gt;"; break;
-                    case '&': o += "&amp;"; break;
-                    case '"': o += "&quot;"; break;
-                    default: o += c;
-                }
-            return o;
-        }
+        std::string esc(const std::string &s) { return svg::escape(s); }
 
         std::string fixed(double v, int digits = 3)
         {

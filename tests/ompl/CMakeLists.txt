@@ -8,4 +8,5 @@ kinosteer_add_test(ompl_ValidSegmentCount_test SOURCES ValidSegmentCount_test.cp
 kinosteer_add_test(ompl_FootprintMotionValidator_test SOURCES FootprintMotionValidator_test.cpp)
 kinosteer_add_test(ompl_InformedSampling_test SOURCES InformedSampling_test.cpp)
 kinosteer_add_test(ompl_DropInRrtStar_test SOURCES DropInRrtStar_test.cpp TIMEOUT 600)
+kinosteer_add_test(ompl_OmplDefects_test SOURCES OmplDefects_test.cpp)
 kinosteer_add_test(ompl_SteeringNearestNeighbors_test SOURCES SteeringNearestNeighbors_test.cpp)
