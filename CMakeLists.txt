@@ -27,6 +27,9 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
 # Installed tools and plugins find libkinosteer relative to themselves, wherever the prefix is.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# … and find the libraries they were linked with outside the system folders (an OMPL built
+# into its own prefix) where they were at build time.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 include(CMakePackageConfigHelpers)
 include(KinosteerDependencies)   # OMPL, Eigen, Boost (also used by the installed package)
 # Builds against OMPL 1.5 to 2.0 (include/kinosteer/ompl/OmplCompat.h holds the differences).

@@ -11,7 +11,11 @@ if(NOT DEFINED KINOSTEER_NEED_OMPL OR KINOSTEER_NEED_OMPL)
   # OMPL 2.0 exports the imported target ompl::ompl; Debian's OMPL 1.5.2 exports only
   # variables (OMPL_LIBRARIES lists files, and optional libraries by bare name, e.g. "ode").
   # Either way the build links one target, kinosteer::ompl_upstream.
-  find_dependency(ompl CONFIG)
+  if(KINOSTEER_OMPL_HINT)
+    find_dependency(ompl CONFIG HINTS "${KINOSTEER_OMPL_HINT}")
+  else()
+    find_dependency(ompl CONFIG)
+  endif()
   if(NOT TARGET kinosteer::ompl_upstream)
     add_library(kinosteer::ompl_upstream INTERFACE IMPORTED)
     if(TARGET ompl::ompl)

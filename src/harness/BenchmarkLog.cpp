@@ -49,10 +49,16 @@ namespace kinosteer::harness
         out << formatPrecision(e.memoryLimit, 17) << " MB per run\n";
         out << e.runCount << " runs per planner\n";
         out << formatPrecision(e.totalTime, 17) << " seconds spent to collect the data\n";
-        out << "1 enum type\nstatus";
-        for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
-            out << '|' << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i)).asString();
-        out << '\n';
+        if (!e.enumSection.empty())
+            out << e.enumSection;  // as read from a log (OMPL 2.0 has two more statuses than 1.5)
+        else
+        {
+            out << "1 enum type\nstatus";
+            for (int i = 0; i < ompl::base::PlannerStatus::TYPE_COUNT; ++i)
+                out << '|'
+                    << ompl::base::PlannerStatus(static_cast<ompl::base::PlannerStatus::StatusType>(i)).asString();
+            out << '\n';
+        }
         out << e.planners.size() << " planners\n";
         for (const PlannerRecord &p : e.planners)
         {

@@ -38,6 +38,10 @@ namespace kinosteer::harness
         double memoryLimit{0.0};  ///< MB per run
         unsigned int runCount{0};
         double totalTime{0.0};
+        /// The enum section of a log that was read ("1 enum type\nstatus|…\n"), written back
+        /// verbatim; empty: the status names of the OMPL this build uses (OMPL 2.0 lists
+        /// ABORT and INFEASIBLE beyond 1.5's).
+        std::string enumSection;
         std::map<std::string, std::string> properties;  ///< "name TYPE" → value
         std::vector<PlannerRecord> planners;
     };

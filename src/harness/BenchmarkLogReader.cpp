@@ -251,11 +251,13 @@ namespace kinosteer::harness
             const std::string rest = end ? end : "";
             if (end == l.c_str() || (rest != " enum type" && rest != " enum types"))
                 c.fail(at, "'N enum type'");
+            e.enumSection = l + '\n';
             for (unsigned long i = 0; i < n; ++i)
             {
                 const std::string &en = c.next("an enum 'name|value|value…'");
                 if (en.find('|') == std::string::npos)
                     c.fail(c.lineNumber() - 1, "an enum 'name|value|value…'");
+                e.enumSection += en + '\n';
             }
         }
         const std::size_t nplanners = c.count("planners");

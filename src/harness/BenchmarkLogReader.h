@@ -8,8 +8,8 @@
 /// Round trip: for every log L that writeLog() wrote, writeLog(readLog(L)) == L byte for
 /// byte. To keep that exact, the reader stores what the log holds, not what was written
 /// from: the `<<<| … |>>>` blocks keep their final newline, a run value the log leaves
-/// empty is stored as the empty string, and the enum types (always OMPL's `status`) are
-/// checked but not stored.
+/// empty is stored as the empty string, and the enum section (OMPL's `status` names of the
+/// OMPL that wrote the log: 1.5 and 2.0 differ) is kept verbatim.
 
 #include <istream>
 #include <stdexcept>

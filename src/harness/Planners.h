@@ -63,7 +63,7 @@ namespace kinosteer::harness
     struct PlannerVariant
     {
         std::string configName;  ///< the [planner] key, e.g. "rrt"
-        std::string omplName;    ///< OMPL's getName() of the planner, e.g. "RRT"
+        std::string omplName;    ///< the planner's name in logs, e.g. "RRT" (OMPL 1.5's getName(); kept on 2.0)
         std::string label;       ///< the log name, e.g. "geometric_RRT[analytical]"
         ConnectionMode mode;
         bool geometric;          ///< geometric planner (else control)

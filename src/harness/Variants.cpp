@@ -176,7 +176,7 @@ namespace kinosteer::harness
                 planner->params().getParamNames(names);
                 paramNames_[i].insert(names.begin(), names.end());
                 PreparedVariant pv;
-                pv.name = inst.name.empty() ? planner->getName() : inst.name;
+                pv.name = inst.name.empty() ? v.omplName : inst.name;  // stable across OMPL versions (2.0 names BIT* kBITstar)
                 v.label = variantLabel(v, pv.name);
                 for (const Setting &p : inst.params)
                     if (planner->params().hasParam(p.key))

@@ -56,12 +56,14 @@ kinosteer_add_test(cli_Json_test SOURCES Json_test.cpp LABELS cli)
 target_compile_definitions(cli_Json_test PRIVATE KINOSTEER_PYTHON="${Python3_EXECUTABLE}")
 kinosteer_add_test(cli_Locale_test SOURCES Locale_test.cpp LABELS cli)
 
+# The OMPL version this build uses (1.5.2 from Debian, or an OMPL 2 built from source).
+string(REPLACE "." "\\." _ompl_version_regex "${KINOSTEER_OMPL_VERSION_FOUND}")
 # The shared command-line layer, in every tool: --version, --help, --k=v as --k v, unknown
 # options named with usage exit code 2.
 foreach(_tool kinosteer_analyze kinosteer_benchmark kinosteer_report kinosteer_demo)
   if(TARGET ${_tool})
     add_test(NAME cli_${_tool}_version COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:${_tool}>@@--version
-             -DEXPECT_RC=0 "-DEXPECT_STDOUT=^${_tool} [0-9.]+ \\(Kinosteer [0-9.]+, OMPL 1\\.5\\.2\\)\n$"
+             -DEXPECT_RC=0 "-DEXPECT_STDOUT=^${_tool} [0-9.]+ \\(Kinosteer [0-9.]+, OMPL ${_ompl_version_regex}\\)\n$"
              -P ${KINOSTEER_CLI_CHECK})
     add_test(NAME cli_${_tool}_unknown_option COMMAND ${CMAKE_COMMAND}
              -DCOMMAND=$<TARGET_FILE:${_tool}>@@--frobnicate=3 -DEXPECT_RC=2 "-DEXPECT_STDERR=unknown option --frobnicate"

@@ -273,7 +273,16 @@ namespace
         return p;
     }
     ob::PlannerPtr kpiece(const ob::SpaceInformationPtr &si) { return std::make_shared<og::KPIECE1>(si); }
-    ob::PlannerPtr sst(const ob::SpaceInformationPtr &si) { return std::make_shared<og::SST>(si); }
+    /// SST with its pruning radius below half the goal tolerance (0.05). With OMPL's default
+    /// (0.1) a witness near the goal can hold a representative just outside the tolerance,
+    /// and SST prunes every costlier node that would arrive: about 1 run in 8 never solved
+    /// (OMPL 1.5.2 and 2.0.2 alike).
+    ob::PlannerPtr sst(const ob::SpaceInformationPtr &si)
+    {
+        auto p = std::make_shared<og::SST>(si);
+        p->setPruningRadius(0.02);
+        return p;
+    }
 }  // namespace
 
 TEST(CarStateSpaces, GeometricPlannersConnectAnalytically)

@@ -15,6 +15,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/util/Console.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -68,13 +69,25 @@ namespace
         return out;
     }
 
+    /// The length of a car path (metres); −1 for paths that are not car paths.
+    template <class P>
+    auto carLength(const P &p, int) -> decltype(p.length())
+    {
+        return p.length();
+    }
+    template <class P>
+    double carLength(const P &, long)
+    {
+        return -1.0;
+    }
+
     /// For every fraction and pair: ours ≥ theirs; returns how many pairs ours checks more densely.
     template <class Ours>
     void expectNeverFewer(const std::shared_ptr<Ours> &ours, const ob::StateSpacePtr &theirs,
                           const std::vector<test::PosePair> &cases, const char *name)
     {
         ob::ScopedState<ob::SE2StateSpace> a(ours), b(ours), ta(theirs), tb(theirs);
-        std::size_t checked = 0;
+        std::size_t checked = 0, omplLonger = 0;
         unsigned long oursTotal = 0, theirsTotal = 0, uturnOurs = 0, uturnTheirs = 0;
         for (double fraction : kFractions)
         {
@@ -89,7 +102,22 @@ namespace
                 setPose(ta.get(), p.from);
                 setPose(tb.get(), p.to);
                 const unsigned int n = ours->validSegmentCount(a.get(), b.get());
-                const unsigned int m = theirs->validSegmentCount(ta.get(), tb.get());
+                unsigned int m = theirs->validSegmentCount(ta.get(), tb.get());
+                if (m > n)
+                {
+                    // OMPL 2.0's car spaces count along their own path (factor·⌈distance /
+                    // segment⌉; 1.5 counts as SE(2)). Where that path is longer than the
+                    // shortest (OMPL's short-straight defect, ≈ 2.414·L), ours is held to
+                    // the same rule on the shortest path, the one it checks.
+                    const double ourLength = carLength(ours->path(a.get(), b.get()), 0);
+                    const double theirLength = theirs->distance(ta.get(), tb.get());
+                    if (ourLength >= 0.0 && theirLength > ourLength * (1.0 + 1e-9) + 1e-12)
+                    {
+                        m = theirs->getValidSegmentCountFactor() *
+                            static_cast<unsigned int>(std::ceil(ourLength / theirs->getLongestValidSegmentLength()));
+                        ++omplLonger;
+                    }
+                }
                 ASSERT_GE(n, m) << name << " " << p.kind << " fraction " << fraction << " from " << toString(p.from)
                                 << " to " << toString(p.to);
                 // The path overload (SteeringMotionValidator's) follows the same rule.
@@ -106,7 +134,9 @@ namespace
             }
         }
         std::cout << "[ counts   ] " << name << ": " << checked << " pairs, ours " << oursTotal << " checks, OMPL's "
-                  << theirsTotal << "; U-turns ours " << uturnOurs << ", OMPL's " << uturnTheirs << "\n";
+                  << theirsTotal << "; U-turns ours " << uturnOurs << ", OMPL's " << uturnTheirs
+                  << "; OMPL's path longer than the shortest (compared by its rule on the shortest) " << omplLonger
+                  << "\n";
         EXPECT_GE(checked, 100000u);
     }
 
