@@ -1,0 +1,97 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# A signal to a running kinosteer_benchmark (issue 14): every run's process is killed, the
+# output folder it created is removed, and it ends as a program the signal stopped (the
+# shell sees 128 + the signal), saying so.
+#   -DBENCH=exe -DWORK=dir -DSIG=INT|TERM|HUP
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+set(number_INT 2)
+set(number_HUP 1)
+set(number_TERM 15)
+set(number "${number_${SIG}}")
+if(NOT number)
+  message(FATAL_ERROR "SIG=${SIG}: use INT, TERM or HUP")
+endif()
+math(EXPR expect_rc "128 + ${number}")
+# Planning cannot succeed (a wall across the whole volume), so every run takes its full time
+# limit; the config's path, unique to this test, names its processes for pgrep.
+set(config "${WORK}/interrupt_${SIG}_case.cfg")
+file(WRITE "${config}" "[problem]
+name = walled
+system = dubins
+turningradius = 1.0
+world.primitives = box 0 0 1 20
+robot.footprint = box 1.0 0.5 0.3
+start.x = -5
+start.y = 0
+start.theta = 0
+goal.x = 5
+goal.y = 0
+goal.theta = 0
+goal_tolerance = 0.1
+volume.min.x = -8
+volume.min.y = -7
+volume.max.x = 8
+volume.max.y = 7
+
+[benchmark]
+time_limit = 20
+run_count = 2
+seed = 3
+
+[planner]
+rrt =
+")
+set(out "${WORK}/made/by/the/run")
+# set -m: the benchmark runs as a job of its own, so that SIGINT is not ignored as it is for
+# a background command without job control. The signal goes half a second after two
+# children run (pgrep finds the benchmark and two more).
+# The paths travel in the environment, not in bash's arguments, so that pgrep finds the
+# benchmark and its children only (a child is a fork: it has the benchmark's command line).
+set(script [=[
+set -m
+"$BENCH" "$CFG" --quiet --jobs 2 --output "$OUT" 2> "$WORK/stderr.txt" &
+pid=$!
+for i in $(seq 1 100); do
+  [ "$(pgrep -f -- "$CFG" | wc -l)" -ge 3 ] && break
+  sleep 0.1
+done
+echo "processes before: $(pgrep -f -- "$CFG" | wc -l)"
+sleep 0.5
+kill -s "$SIG" "$pid"
+wait "$pid"
+echo "rc=$?"
+]=])
+string(TIMESTAMP t0 "%s")
+set(ENV{BENCH} "${BENCH}")
+set(ENV{CFG} "${config}")
+set(ENV{OUT} "${out}")
+set(ENV{WORK} "${WORK}")
+set(ENV{SIG} "${SIG}")
+execute_process(COMMAND bash -c "${script}"
+                RESULT_VARIABLE shell_rc OUTPUT_VARIABLE shell_out ERROR_VARIABLE shell_err TIMEOUT 60)
+string(TIMESTAMP t1 "%s")
+file(READ "${WORK}/stderr.txt" err)
+message(STATUS "${shell_out}${shell_err}stderr: ${err}")
+if(NOT shell_out MATCHES "processes before: ([0-9]+)" OR CMAKE_MATCH_1 LESS 3)
+  message(FATAL_ERROR "two children of kinosteer_benchmark were not seen running: ${shell_out}")
+endif()
+if(NOT shell_out MATCHES "rc=${expect_rc}\n")
+  message(FATAL_ERROR "SIG${SIG}: expected exit status ${expect_rc}, got: ${shell_out}\nstderr: ${err}")
+endif()
+if(NOT err MATCHES "kinosteer_benchmark: interrupted by SIG${SIG}: ")
+  message(FATAL_ERROR "no 'interrupted by SIG${SIG}' message: ${err}")
+endif()
+math(EXPR took "${t1} - ${t0}")
+if(took GREATER 15)
+  message(FATAL_ERROR "the interrupted benchmark took ${took} s")
+endif()
+execute_process(COMMAND pgrep -f -- "${config}" OUTPUT_VARIABLE left)
+if(NOT left STREQUAL "")
+  execute_process(COMMAND pkill -KILL -f -- "${config}")
+  message(FATAL_ERROR "processes left behind after SIG${SIG}: ${left}")
+endif()
+if(EXISTS "${WORK}/made")
+  file(GLOB_RECURSE files LIST_DIRECTORIES true "${WORK}/made/*")
+  message(FATAL_ERROR "the output folder the run created is still there: ${files}")
+endif()
