@@ -130,10 +130,12 @@ namespace kinosteer::harness
         }
     }
 
-    void writeLogFile(const std::string &path, const Experiment &e)
+    std::string logText(const Experiment &e)
     {
         std::ostringstream text;
         writeLog(text, e);
-        writeFileAtomically(path, text.str());
+        return text.str();
     }
+
+    void writeLogFile(const std::string &path, const Experiment &e) { writeFileAtomically(path, logText(e)); }
 }  // namespace kinosteer::harness

@@ -50,6 +50,9 @@ namespace kinosteer::harness
     /// does ("nan", "inf"), which ompl_benchmark_statistics stores as NULL.
     void writeLog(std::ostream &out, const Experiment &e);
 
+    /// writeLog(@p e) as a string (for an OutputSet, OutputFiles.h).
+    std::string logText(const Experiment &e);
+
     /// Writes @p e to @p path through a temporary file renamed into place: a reader never
     /// sees half a log.
     /// @throws std::runtime_error naming the path when it cannot be written.

@@ -5,7 +5,7 @@ add_library(kinosteer_harness STATIC
   IniConfig.cpp PlannerConfig.cpp Planners.cpp PluginLoader.cpp
   BenchmarkLog.cpp BenchmarkLogReader.cpp BenchmarkRunner.cpp Report.cpp Svg.cpp
   ProblemBuilder.cpp Variants.cpp RunRecord.cpp RunSupport.cpp RunExecutor.cpp ProcessPool.cpp
-  ResultCollector.cpp LogMerge.cpp ConsoleSidecar.cpp)
+  ResultCollector.cpp LogMerge.cpp ConsoleSidecar.cpp OutputFiles.cpp)
 set_target_properties(kinosteer_harness PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(kinosteer_harness PUBLIC ${PROJECT_SOURCE_DIR}/src
                                              PRIVATE "${PROJECT_BINARY_DIR}/private")

@@ -1210,32 +1210,23 @@ namespace kinosteer::harness
         return inputs.size() == 1 ? renderSingle(inputs.front()) : renderComparison(inputs);
     }
 
-    std::string writeReportFiles(const std::string &dir, const ReportFiles &files)
+    std::string addReportFiles(OutputSet &out, const std::string &dir, const ReportFiles &files)
     {
-        const std::string summary = dir + "/summary.json", report = dir + "/report.html";
-        const std::string suffix = ".tmp." + std::to_string(::getpid());
-        writeFileAtomically(summary + suffix, files.json);
-        try
-        {
-            writeFileAtomically(report + suffix, files.html);
-        }
-        catch (...)
-        {
-            std::remove((summary + suffix).c_str());
-            throw;
-        }
-        for (const auto &[tmp, path] : {std::pair(summary + suffix, summary), std::pair(report + suffix, report)})
-            if (std::rename(tmp.c_str(), path.c_str()) != 0)
-            {
-                const int err = errno;
-                std::remove((summary + suffix).c_str());
-                std::remove((report + suffix).c_str());
-                throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(err));
-            }
+        const std::string report = dir + "/report.html";
+        out.add(dir + "/summary.json", files.json);
+        out.add(report, files.html);
         return report;
     }
 
-    std::string writeReport(const std::string &dir, const IniConfig &config, const BenchmarkResult &result)
+    std::string writeReportFiles(const std::string &dir, const ReportFiles &files)
+    {
+        OutputSet out;
+        const std::string report = addReportFiles(out, dir, files);
+        out.commit();
+        return report;
+    }
+
+    ReportFiles renderRunReport(const IniConfig &config, const BenchmarkResult &result)
     {
         ReportInput in;
         in.label = result.experiment.name;
@@ -1245,7 +1236,12 @@ namespace kinosteer::harness
         in.sidecar.drawing = result.drawing;
         in.sidecar.paths = result.paths;
         in.sidecar.warnings = result.warnings;
-        return writeReportFiles(dir, renderReport({in}));
+        return renderReport({in});
+    }
+
+    std::string writeReport(const std::string &dir, const IniConfig &config, const BenchmarkResult &result)
+    {
+        return writeReportFiles(dir, renderRunReport(config, result));
     }
 
     void writeDrawing(std::ostream &stream, const DrawingSidecar &s)
@@ -1290,11 +1286,16 @@ namespace kinosteer::harness
         stream << out.str();
     }
 
-    void writeDrawingFile(const std::string &path, const DrawingSidecar &sidecar)
+    std::string drawingText(const DrawingSidecar &sidecar)
     {
         CStream text;
         writeDrawing(text, sidecar);
-        writeFileAtomically(path, text.str());
+        return text.str();
+    }
+
+    void writeDrawingFile(const std::string &path, const DrawingSidecar &sidecar)
+    {
+        writeFileAtomically(path, drawingText(sidecar));
     }
 
     DrawingSidecar readDrawing(std::istream &in, const std::string &source)

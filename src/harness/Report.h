@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "harness/BenchmarkRunner.h"
+#include "harness/OutputFiles.h"
 
 namespace kinosteer::harness
 {
@@ -142,12 +143,21 @@ namespace kinosteer::harness
     /// @throws std::invalid_argument when @p inputs is empty.
     ReportFiles renderReport(const std::vector<ReportInput> &inputs);
 
-    /// Writes DIR/summary.json and DIR/report.html: both to temporary names first, renamed
-    /// into place only when both are written. Returns the report path.
+    /// Adds DIR/summary.json and DIR/report.html to @p out (written when it is committed);
+    /// returns the report path.
+    /// @throws std::runtime_error naming the file that could not be written.
+    std::string addReportFiles(OutputSet &out, const std::string &dir, const ReportFiles &files);
+
+    /// Writes DIR/summary.json and DIR/report.html all or nothing (one OutputSet): both to
+    /// temporary names first, renamed into place only when both are written; a failure leaves
+    /// neither and previous files of those names as they were. Returns the report path.
     /// @throws std::runtime_error naming the file that could not be written.
     std::string writeReportFiles(const std::string &dir, const ReportFiles &files);
 
-    /// Writes DIR/report.html and DIR/summary.json (atomically) of a benchmark just run;
+    /// The report of a benchmark just run (report.html and summary.json's texts).
+    ReportFiles renderRunReport(const IniConfig &config, const BenchmarkResult &result);
+
+    /// Writes DIR/report.html and DIR/summary.json (all or nothing) of a benchmark just run;
     /// returns the report path.
     /// @throws std::runtime_error naming the file that could not be written.
     std::string writeReport(const std::string &dir, const IniConfig &config, const BenchmarkResult &result);
@@ -167,6 +177,8 @@ namespace kinosteer::harness
     ///   end
     /// @endcode
     void writeDrawing(std::ostream &out, const DrawingSidecar &sidecar);
+    /// writeDrawing(@p sidecar) as a string (for an OutputSet, OutputFiles.h).
+    std::string drawingText(const DrawingSidecar &sidecar);
     /// Writes the sidecar to @p path atomically (temporary name, then rename).
     /// @throws std::runtime_error naming the path.
     void writeDrawingFile(const std::string &path, const DrawingSidecar &sidecar);

@@ -3,10 +3,12 @@
 // connection modes and writes an OMPL benchmark log (for ompl_benchmark_statistics and
 // Planner Arena) plus a planner quality report.
 
+#include <pthread.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -17,11 +19,15 @@
 #include <string>
 #include <vector>
 
+#include "harness/BenchmarkLog.h"
 #include "harness/BenchmarkRunner.h"
+#include "harness/ConsoleSidecar.h"
 #include "harness/LogMerge.h"
+#include "harness/OutputFiles.h"
 #include "harness/Planners.h"
 #include "harness/PluginLoader.h"
 #include "harness/ProblemBuilder.h"
+#include "harness/ProcessPool.h"
 #include "harness/Report.h"
 #include "detail/Parse.h"
 #include "CommandLine.h"
@@ -281,6 +287,7 @@ int main(int argc, char **argv)
     }
     if (config.empty())
         usage("no config file given");
+    std::vector<std::filesystem::path> created;  // the output folders this run made
     try
     {
         const IniConfig cfg = IniConfig::load(config);
@@ -297,17 +304,8 @@ int main(int argc, char **argv)
                 output = (std::filesystem::path(cfg.directory()) / fromConfig).lexically_normal().string();
         }
         // A folder that cannot be written is found before anything is planned (and by --check).
-        const std::vector<std::filesystem::path> created = probeOutput(output);
-        BenchmarkResult result;
-        try
-        {
-            result = runBenchmark(cfg, opt);
-        }
-        catch (...)
-        {
-            removeCreated(created);
-            throw;
-        }
+        created = probeOutput(output);
+        BenchmarkResult result = runBenchmark(cfg, opt);
         if (opt.checkOnly)
             removeCreated(created);
         // The config's identity, so that kinosteer_report --merge refuses shards of other configs.
@@ -332,21 +330,29 @@ int main(int argc, char **argv)
                                                       std::to_string(opt.shardCount)
                                                 : "";
         const std::string log = output + "/" + name + suffix + ".log";
-        writeLogFile(log, result.experiment);
-        // The world and the best paths, which an OMPL log cannot hold, for kinosteer_report.
         const std::string drawing = drawingPathFor(log);
-        writeDrawingFile(drawing, DrawingSidecar{result.drawing, result.paths, result.warnings});
-        writeConsoleFile(consolePathFor(log), result.console);  // each run's OMPL messages
-        // A shard writes only files named for it: report.html and summary.json are the whole
-        // experiment's, written by kinosteer_report --merge from all the shard logs.
         const bool sharded = opt.shardCount > 1;
-        const std::string report = sharded ? std::string() : writeReport(output, cfg, result);
-        for (const SavedPath &p : result.savedPaths)
+        std::string report;
         {
-            std::string planner = p.planner;
-            std::replace(planner.begin(), planner.end(), '/', '_');
-            writeFileAtomically(output + "/" + name + suffix + "_" + planner + "_" + std::to_string(p.run) + ".path",
-                                p.matrix);
+            // Every file of the run, all or nothing: each written to a temporary name, then all
+            // renamed into place. A signal meanwhile waits until the set is complete (or gone).
+            const BlockedSignals blocked;
+            OutputSet out;
+            out.add(log, logText(result.experiment));
+            // The world and the best paths, which an OMPL log cannot hold, for kinosteer_report.
+            out.add(drawing, drawingText(DrawingSidecar{result.drawing, result.paths, result.warnings}));
+            out.add(consolePathFor(log), consoleText(result.console));  // each run's OMPL messages
+            // A shard writes only files named for it: report.html and summary.json are the whole
+            // experiment's, written by kinosteer_report --merge from all the shard logs.
+            if (!sharded)
+                report = addReportFiles(out, output, renderRunReport(cfg, result));
+            for (const SavedPath &p : result.savedPaths)
+            {
+                std::string planner = p.planner;
+                std::replace(planner.begin(), planner.end(), '/', '_');
+                out.add(output + "/" + name + suffix + "_" + planner + "_" + std::to_string(p.run) + ".path", p.matrix);
+            }
+            out.commit();
         }
         if (!result.savedPaths.empty())
             std::cout << "paths:   " << result.savedPaths.size() << " in " << output << "\n";
@@ -365,8 +371,26 @@ int main(int argc, char **argv)
                       << " %\n";
         return 0;
     }
+    catch (const Interrupted &e)
+    {
+        // Every child is gone and nothing was written; the folders this run made go too. Then
+        // the end of a program a signal stopped: the shell sees 128 + the signal (130: SIGINT).
+        removeCreated(created);
+        std::cerr << "kinosteer_benchmark: " << e.what() << "\n";
+        std::cout.flush();
+        std::cerr.flush();
+        const int sig = e.signal();
+        std::signal(sig, SIG_DFL);
+        sigset_t only;
+        sigemptyset(&only);
+        sigaddset(&only, sig);
+        pthread_sigmask(SIG_UNBLOCK, &only, nullptr);
+        std::raise(sig);
+        return 128 + sig;
+    }
     catch (const std::exception &e)
     {
+        removeCreated(created);  // empty folders this run made (the output set left nothing in them)
         std::cerr << "kinosteer_benchmark: error: " << e.what() << "\n";
         return 1;
     }

@@ -12,6 +12,7 @@
 
 #include "harness/BenchmarkLogReader.h"
 #include "harness/LogMerge.h"
+#include "harness/OutputFiles.h"
 #include "harness/Report.h"
 #include "CommandLine.h"
 
@@ -91,9 +92,16 @@ namespace
             std::filesystem::create_directories(output, ec);
             if (ec)
                 throw std::runtime_error("cannot create output directory " + output + ": " + ec.message());
-            writeFileAtomically(log, logText.str());
-            writeFileAtomically(drawingPathFor(log), drawingText.str());
-            const std::string report = writeReportFiles(output, files);
+            // The merged log, its sidecar and the report: all or nothing.
+            std::string report;
+            {
+                const BlockedSignals blocked;
+                OutputSet out;
+                out.add(log, logText.str());
+                out.add(drawingPathFor(log), drawingText.str());
+                report = addReportFiles(out, output, files);
+                out.commit();
+            }
             std::cout << "merged:  " << logs.size() << " shards, " << merged.experiment.planners.size()
                       << " planners × " << merged.experiment.runCount << " runs\nlog:     " << log
                       << "\ndrawing: " << drawingPathFor(log) << "\nreport:  " << report << "\nsummary: " << output
@@ -162,7 +170,13 @@ int main(int argc, char **argv)
         std::filesystem::create_directories(output, ec);
         if (ec)
             throw std::runtime_error("cannot create output directory " + output + ": " + ec.message());
-        const std::string report = writeReportFiles(output, files);
+        std::string report;
+        {
+            const BlockedSignals blocked;
+            OutputSet out;
+            report = addReportFiles(out, output, files);
+            out.commit();
+        }
         for (const auto &in : inputs)
             if (!in.hasDrawing)
                 std::cerr << "kinosteer_report: note: " << in.note << "\n";

@@ -10,6 +10,8 @@ kinosteer_add_test(harness_ProcessPool_test SOURCES ProcessPool_test.cpp LABELS 
 kinosteer_add_test(harness_RunExecutor_test SOURCES RunExecutor_test.cpp LABELS harness)
 add_dependencies(harness_RunExecutor_test kinosteer_system_dubins)
 kinosteer_add_test(harness_ResultCollector_test SOURCES ResultCollector_test.cpp LABELS harness)
+# All-or-nothing output sets (issue 14): a failing write or rename leaves nothing of the set.
+kinosteer_add_test(harness_OutputFiles_test SOURCES OutputFiles_test.cpp LABELS harness)
 add_dependencies(harness_ResultCollector_test kinosteer_system_dubins)
 
 # kinosteer_benchmark on bad input: a clear message naming file:line or key, exit 1, no output.
@@ -92,6 +94,15 @@ if(TARGET kinosteer_benchmark)
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DCONFIG=${_tiny}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output_folder -P ${CMAKE_CURRENT_SOURCE_DIR}/output_folder.cmake)
   set_tests_properties(harness_output_folder PROPERTIES LABELS harness ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+  # SIGINT, SIGTERM and SIGHUP to a running benchmark: exit status 128 + the signal, no run's
+  # process left, the output folder the run created removed (issue 14).
+  foreach(_sig INT TERM HUP)
+    add_test(NAME harness_interrupt_sig${_sig}
+      COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DSIG=${_sig}
+        -DWORK=${CMAKE_CURRENT_BINARY_DIR}/interrupt_${_sig} -P ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.cmake)
+    set_tests_properties(harness_interrupt_sig${_sig} PROPERTIES LABELS harness TIMEOUT 60
+      ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+  endforeach()
 
   add_test(NAME harness_missing_config COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@/nonexistent/x.cfg
            -DEXPECT_RC=1 "-DEXPECT_STDERR=/nonexistent/x.cfg: cannot open config file" -P ${KINOSTEER_CLI_CHECK})
@@ -161,6 +172,13 @@ if(TARGET kinosteer_benchmark AND TARGET kinosteer_report)
   kinosteer_report_case(truncated 1 "case.log:[0-9]+: expected .*, got the end of the file" -DTRUNCATE=1500)
   kinosteer_report_case(malformed_sidecar 1 "case.paths:2: expected 'bounds XMIN YMIN XMAX YMAX', got 'bounds -8 -7 8'"
     "-DPATHS_FROM=bounds -8 -7 8 7" "-DPATHS_TO=bounds -8 -7 8")
+
+  # Every tool's final write all or nothing: report.html a folder fails the whole set (issue 14).
+  add_test(NAME harness_output_sets
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DREPORT=$<TARGET_FILE:kinosteer_report>
+      -DCONFIG=${_tiny} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output_sets -P ${CMAKE_CURRENT_SOURCE_DIR}/output_sets.cmake)
+  set_tests_properties(harness_output_sets PROPERTIES LABELS harness TIMEOUT 60
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 
   # kinosteer_report on real runs: round trip, exact rebuild, comparison, Chromium.
   add_test(NAME harness_report_end_to_end
