@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -15,6 +16,7 @@
 #include <cstring>
 #include <iostream>
 #include <system_error>
+#include <thread>
 #include <vector>
 
 namespace kinosteer::harness
@@ -53,7 +55,10 @@ namespace kinosteer::harness
 
         extern "C" void onInterrupt(int sig) { gInterrupt = sig; }
 
-        /// SIGINT and SIGTERM → gInterrupt while it lives; the previous handlers after.
+        /// The signals that interrupt the pool.
+        constexpr int kInterruptSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+        /// SIGINT, SIGTERM and SIGHUP → gInterrupt while it lives; the previous handlers after.
         class InterruptGuard
         {
         public:
@@ -64,28 +69,34 @@ namespace kinosteer::harness
                 std::memset(&sa, 0, sizeof sa);
                 sa.sa_handler = onInterrupt;
                 sigemptyset(&sa.sa_mask);
-                sigaction(SIGINT, &sa, &oldInt_);
-                sigaction(SIGTERM, &sa, &oldTerm_);
+                for (std::size_t i = 0; i < std::size(kInterruptSignals); ++i)
+                    sigaction(kInterruptSignals[i], &sa, &old_[i]);
             }
             ~InterruptGuard()
             {
-                sigaction(SIGINT, &oldInt_, nullptr);
-                sigaction(SIGTERM, &oldTerm_, nullptr);
+                for (std::size_t i = 0; i < std::size(kInterruptSignals); ++i)
+                    sigaction(kInterruptSignals[i], &old_[i], nullptr);
             }
             InterruptGuard(const InterruptGuard &) = delete;
             InterruptGuard &operator=(const InterruptGuard &) = delete;
 
         private:
-            struct sigaction oldInt_, oldTerm_;
+            struct sigaction old_[std::size(kInterruptSignals)];
         };
+
+        /// In a child: the pipe to the parent (−1 in the parent), and whether a result is
+        /// being sent (the task's own, or finishChildEarly's; the first to claim it sends).
+        int gChildFd = -1;
+        std::atomic<bool> gChildSending{false};
 
         /// The child's side: its own process group, default signal handling, limits, the
         /// task, its bytes down the pipe, _exit.
         [[noreturn]] void childMain(int fd, std::size_t index, const ProcessLimits &limits, const ChildTask &task)
         {
             setpgid(0, 0);
-            signal(SIGINT, SIG_DFL);
-            signal(SIGTERM, SIG_DFL);
+            for (int sig : kInterruptSignals)
+                signal(sig, SIG_DFL);
+            gChildFd = fd;
             if (limits.addressSpaceMB > 0)
             {
                 struct rlimit rl;
@@ -95,10 +106,17 @@ namespace kinosteer::harness
             int code = 3;
             try
             {
-                code = writeAll(fd, task(index)) ? 0 : 4;
+                std::string bytes = task(index);
+                if (gChildSending.exchange(true))
+                    for (;;)  // finishChildEarly is sending its result; it ends the process
+                        std::this_thread::sleep_for(std::chrono::seconds(1));
+                code = writeAll(fd, bytes) ? 0 : 4;
             }
             catch (...)
             {
+                if (gChildSending.exchange(true))
+                    for (;;)
+                        std::this_thread::sleep_for(std::chrono::seconds(1));
             }
             close(fd);
             _exit(code);
@@ -184,10 +202,22 @@ namespace kinosteer::harness
     }  // namespace
 
     Interrupted::Interrupted(int sig)
-      : std::runtime_error(std::string("interrupted by ") + (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : strsignal(sig)) +
+      : std::runtime_error(std::string("interrupted by ") +
+                           (sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : sig == SIGHUP ? "SIGHUP" : strsignal(sig)) +
                            ": every run's process was killed"),
         signal_(sig)
     {
+    }
+
+    bool inChildProcess() { return gChildFd >= 0; }
+
+    bool finishChildEarly(const std::string &bytes)
+    {
+        if (gChildFd < 0 || gChildSending.exchange(true))
+            return false;
+        const bool sent = writeAll(gChildFd, bytes);
+        close(gChildFd);
+        _exit(sent ? 0 : 4);
     }
 
     std::string ChildOutcome::describe() const

@@ -8,7 +8,8 @@
 /// CPU time come from wait4. An address-space limit (RLIMIT_AS) is an option, off unless
 /// asked for. Each child is in its own process group; SIGINT or SIGTERM to the parent while
 /// children run kills every child, reaps it and throws Interrupted. It knows nothing of what
-/// the tasks do.
+/// the tasks do. SIGHUP is handled as SIGINT and SIGTERM are. A task may end its child early
+/// with a result of its own making (finishChildEarly), e.g. from a watchdog thread.
 
 #include <cstddef>
 #include <functional>
@@ -61,12 +62,12 @@ namespace kinosteer::harness
     /// Called in the parent as each child ends, in the order they end.
     using ChildDone = std::function<void(ChildOutcome)>;
 
-    /// SIGINT or SIGTERM reached the parent during runInChildren: every child was killed and
-    /// reaped, no task after it started.
+    /// SIGINT, SIGTERM or SIGHUP reached the parent during runInChildren: every child was
+    /// killed and reaped, no task after it started.
     class Interrupted : public std::runtime_error
     {
     public:
-        /// @p signal: the signal that came (SIGINT, SIGTERM).
+        /// @p signal: the signal that came (SIGINT, SIGTERM, SIGHUP).
         explicit Interrupted(int signal);
         int signal() const { return signal_; }  ///< the signal that came
 
@@ -80,9 +81,18 @@ namespace kinosteer::harness
     /// Runs tasks 0 … @p count − 1 (started in that order), at most limits.jobs at once, each
     /// in a fresh child; @p started (if set) is told of each start, @p tick (if set) is called
     /// every 20 ms or so while children run.
-    /// SIGINT and SIGTERM are caught meanwhile (the previous handlers are restored after).
+    /// SIGINT, SIGTERM and SIGHUP are caught meanwhile (the previous handlers are restored after).
     /// @throws std::system_error if a pipe or fork fails (the children started are killed).
-    /// @throws Interrupted on SIGINT or SIGTERM, once every child is killed and reaped.
+    /// @throws Interrupted on SIGINT, SIGTERM or SIGHUP, once every child is killed and reaped.
     void runInChildren(std::size_t count, const ProcessLimits &limits, const ChildTask &task, const ChildDone &done,
                        const ChildStarted &started = {}, const std::function<void()> &tick = {});
+
+    /// True in a child process of runInChildren (while its task runs).
+    bool inChildProcess();
+
+    /// In a child of runInChildren, from any thread: sends @p bytes as the task's result and
+    /// ends the child at once (exit code 0; 4 if the pipe fails), without waiting for the
+    /// task. Returns false, doing nothing, outside a child or once the task's own result (or
+    /// another early one) is being sent — the child then ends with that one.
+    bool finishChildEarly(const std::string &bytes);
 }  // namespace kinosteer::harness

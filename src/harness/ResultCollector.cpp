@@ -132,6 +132,11 @@ namespace kinosteer::harness
         result_.plannerDataTime += r.plannerDataTime;
         r.props["seed INTEGER"] = std::to_string(runSeed(pb_.seed, variants_[variant].variant.label, run));
         r.props["crashed BOOLEAN"] = "0";
+        if (r.stoppedAtGrace)
+            result_.warnings.push_back(variants_[variant].variant.label + " run " + std::to_string(run) +
+                                       ": solve() had not returned " + fmt(r.solveTime) + " s after it began (time_limit = " +
+                                       fmt(pb_.timeLimit) + " s + a grace of " + fmt(hardStopGrace(pb_.timeLimit)) +
+                                       " s); the run was stopped and is recorded as a timeout");
         if (r.memoryExceeded)
             result_.warnings.push_back(variants_[variant].variant.label + " run " + std::to_string(run) +
                                        " was stopped at mem_limit = " + fmt(pb_.memLimit) + " MB (resident " +

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <condition_variable>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -22,6 +23,7 @@
 #include "kinosteer/collision/CollisionStateValidityChecker.h"
 #include "kinosteer/collision/ContinuousControlPropagator.h"
 #include "kinosteer/collision/ContinuousMotionValidator.h"
+#include "harness/ProcessPool.h"
 #include "harness/RunSupport.h"
 
 namespace kinosteer::harness
@@ -89,6 +91,46 @@ namespace kinosteer::harness
             std::condition_variable signal_;
             bool done_{false};
             std::thread thread_;  // last: starts once the rest exists
+        };
+
+        /// Ends the run's child process with a timeout record if solve() has not returned
+        /// @p seconds after the watchdog starts (ProcessPool's finishChildEarly). In process
+        /// (no child), it does nothing. The record is built from what the watchdog owns: it
+        /// never touches the planner, which is still running.
+        class SolveWatchdog
+        {
+        public:
+            SolveWatchdog(double seconds, std::function<std::string(double elapsed)> timeoutRecord)
+            {
+                if (!inChildProcess())
+                    return;
+                const auto start = std::chrono::steady_clock::now();
+                thread_ = std::thread([this, seconds, start, timeoutRecord = std::move(timeoutRecord)] {
+                    std::unique_lock<std::mutex> lock(mutex_);
+                    if (signal_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return done_; }))
+                        return;
+                    lock.unlock();
+                    finishChildEarly(timeoutRecord(since(start)));  // ends the process
+                });
+            }
+            ~SolveWatchdog()
+            {
+                {
+                    std::lock_guard<std::mutex> lock(mutex_);
+                    done_ = true;
+                }
+                signal_.notify_all();
+                if (thread_.joinable())
+                    thread_.join();
+            }
+            SolveWatchdog(const SolveWatchdog &) = delete;
+            SolveWatchdog &operator=(const SolveWatchdog &) = delete;
+
+        private:
+            std::mutex mutex_;
+            std::condition_variable signal_;
+            bool done_{false};
+            std::thread thread_;
         };
     }  // namespace
 
@@ -296,6 +338,25 @@ namespace kinosteer::harness
                                                                  0.1));
             }
             PeriodicSampler sampler([&] { record_.progress.push_back(sampleProgress(since(t0))); });
+            // A planner that does not return at its time limit (one iteration that never
+            // ends, e.g. a degenerate system) is stopped at the limit + grace: a timeout.
+            const double residentAtStart = record_.residentAtStart;
+            const SolveWatchdog watchdog(
+                pb_.timeLimit + hardStopGrace(pb_.timeLimit), [this, residentAtStart](double elapsed) {
+                    RunRecord r;
+                    r.ok = true;
+                    r.stoppedAtGrace = true;
+                    r.solveTime = elapsed;
+                    r.residentAtStart = residentAtStart;
+                    r.pathLength = INFINITY;
+                    r.cost = std::numeric_limits<double>::quiet_NaN();
+                    r.props["time REAL"] = fmt(elapsed);
+                    r.props["memory REAL"] = fmt(residentMB());
+                    r.props["status ENUM"] = std::to_string(static_cast<int>(ob::PlannerStatus::TIMEOUT));
+                    r.props["solved BOOLEAN"] = "0";
+                    r.props["seed INTEGER"] = std::to_string(seed_);
+                    return serialize(r);
+                });
             status = planner_->solve(ptc);
             record_.solveTime = since(t0);
             record_.residentAtStop = stoppedAt->load();

@@ -10,7 +10,7 @@ namespace kinosteer::harness
     namespace
     {
         constexpr char kMagic[4] = {'K', 'S', 'R', 'R'};
-        constexpr std::uint32_t kVersion = 2;
+        constexpr std::uint32_t kVersion = 3;
         /// Magic, version and payload length before the payload; the checksum after it.
         constexpr std::size_t kHeaderBytes = 4 + 4 + 8, kTrailerBytes = 8;
 
@@ -133,7 +133,8 @@ namespace kinosteer::harness
             w.raw(n);
         for (double d : {r.solveTime, r.plannerDataTime, r.pathLength, r.cost, r.residentAtStop, r.residentAtStart})
             w.raw(d);
-        w.raw(static_cast<std::uint8_t>((r.solved ? 1 : 0) | (r.ok ? 2 : 0) | (r.memoryExceeded ? 4 : 0)));
+        w.raw(static_cast<std::uint8_t>((r.solved ? 1 : 0) | (r.ok ? 2 : 0) | (r.memoryExceeded ? 4 : 0) |
+                                        (r.stoppedAtGrace ? 8 : 0)));
 
         Writer frame;
         frame.out.append(kMagic, sizeof kMagic);
@@ -193,11 +194,12 @@ namespace kinosteer::harness
         for (double *d : {&r.solveTime, &r.plannerDataTime, &r.pathLength, &r.cost, &r.residentAtStop, &r.residentAtStart})
             *d = in.raw<double>();
         const auto flags = in.raw<std::uint8_t>();
-        if (flags > 7)
+        if (flags > 15)
             throw RecordError("run record has bad flags " + std::to_string(flags));
         r.solved = (flags & 1) != 0;
         r.ok = (flags & 2) != 0;
         r.memoryExceeded = (flags & 4) != 0;
+        r.stoppedAtGrace = (flags & 8) != 0;
         if (!in.done())
             throw RecordError("run record has " + std::to_string(length - in.at()) + " unread payload bytes");
         return r;

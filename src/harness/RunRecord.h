@@ -53,6 +53,9 @@ namespace kinosteer::harness
         /// solve() was stopped at [benchmark] mem_limit (resident memory that far above the
         /// run's start), as OMPL's Benchmark stops it; the planner's status stands.
         bool memoryExceeded{false};
+        /// solve() had not returned at the time limit + hardStopGrace: the run's process
+        /// recorded it as a timeout (status TIMEOUT, time = how long it ran) and ended.
+        bool stoppedAtGrace{false};
         double residentAtStop{0.0};   ///< the resident memory that stopped it, MB
         double residentAtStart{0.0};  ///< resident memory of the run's process at its start, MB
         double solveTime{0.0};        ///< the planner's solve(), seconds

@@ -130,4 +130,5 @@ namespace kinosteer::harness
         return static_cast<double>(ru.ru_maxrss) / 1024.0;
     }
 
+    double hardStopGrace(double timeLimit) { return std::max(1.0, 0.1 * timeLimit); }
 }  // namespace kinosteer::harness

@@ -41,6 +41,11 @@ namespace kinosteer::harness
                                      const ompl::control::SpaceInformation &si,
                                      const ompl::control::StatePropagator &propagator);
 
+    /// How long past its time limit a run's solve() may take before the run's process stops
+    /// it and records a timeout: max(1 s, 10 % of the limit). (Planners check their
+    /// termination condition between iterations; this catches one that does not return.)
+    double hardStopGrace(double timeLimit);
+
     /// Resident memory of this process, MB (/proc/self/statm).
     double residentMB();
 

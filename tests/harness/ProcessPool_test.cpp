@@ -218,63 +218,103 @@ TEST(ProcessPool, PeakResidentMemoryAndCpuTimeOfEachChildAreMeasured)
     EXPECT_GT(out.at(0).cpuTime, 0.0);  // touching 200 MB takes system time
 }
 
-TEST(ProcessPool, SigtermKillsEveryChildAndThrowsInterrupted)
+namespace
 {
-    // Each child sends its pid up a shared pipe, then sleeps; SIGTERM reaches this process
-    // 0.3 s later: every child is killed and reaped, the pool throws, no more tasks start.
-    int pids[2];
-    ASSERT_EQ(pipe(pids), 0);
+    /// @p sig (SIGINT, SIGTERM or SIGHUP, named @p name) to this process while children run.
+    void expectInterruptedBy(int sig, const std::string &name)
+    {
+        // Each child sends its pid up a shared pipe, then sleeps; the signal reaches this process
+        // 0.3 s later: every child is killed and reaped, the pool throws, no more tasks start.
+        int pids[2];
+        ASSERT_EQ(pipe(pids), 0);
+        ProcessLimits limits;
+        limits.jobs = 2;
+        std::size_t doneCount = 0, startedCount = 0;
+        std::thread alarm([sig] {
+            std::this_thread::sleep_for(std::chrono::milliseconds(300));
+            kill(getpid(), sig);
+        });
+        const auto t0 = std::chrono::steady_clock::now();
+        int caught = 0;
+        try
+        {
+            kinosteer::harness::runInChildren(
+                5, limits,
+                [&](std::size_t) -> std::string {
+                    const pid_t me = getpid();
+                    if (write(pids[1], &me, sizeof me) != static_cast<ssize_t>(sizeof me))
+                        return "no pid";
+                    if (getpgid(0) != me)
+                        return "not in its own process group";
+                    std::this_thread::sleep_for(std::chrono::seconds(30));
+                    return "survived";
+                },
+                [&](ChildOutcome) { ++doneCount; }, [&](std::size_t) { ++startedCount; });
+        }
+        catch (const kinosteer::harness::Interrupted &e)
+        {
+            caught = e.signal();
+            EXPECT_NE(std::string(e.what()).find("interrupted by " + name), std::string::npos) << e.what();
+        }
+        alarm.join();
+        EXPECT_EQ(caught, sig);
+        EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+        EXPECT_EQ(doneCount, 0u);
+        EXPECT_EQ(startedCount, 2u);
+        close(pids[1]);
+        pid_t pid = 0;
+        int children = 0;
+        while (read(pids[0], &pid, sizeof pid) == static_cast<ssize_t>(sizeof pid))
+        {
+            ++children;
+            EXPECT_EQ(kill(pid, 0), -1) << "child " << pid << " still exists";
+            EXPECT_EQ(errno, ESRCH);
+        }
+        close(pids[0]);
+        EXPECT_EQ(children, 2);
+        // The previous handling is back (the default: this process would end), so the pool
+        // works again afterwards.
+        struct sigaction now;
+        sigaction(sig, nullptr, &now);
+        EXPECT_EQ(now.sa_handler, SIG_DFL);
+        EXPECT_EQ(runAll(1, ProcessLimits{}, [](std::size_t) { return std::string("again"); }).at(0).bytes, "again");
+    }
+}  // namespace
+
+TEST(ProcessPool, SigintKillsEveryChildAndThrowsInterrupted) { expectInterruptedBy(SIGINT, "SIGINT"); }
+TEST(ProcessPool, SigtermKillsEveryChildAndThrowsInterrupted) { expectInterruptedBy(SIGTERM, "SIGTERM"); }
+TEST(ProcessPool, SighupKillsEveryChildAndThrowsInterrupted) { expectInterruptedBy(SIGHUP, "SIGHUP"); }
+
+TEST(ProcessPool, AChildCanFinishEarlyWithItsOwnResultFromAnotherThread)
+{
+    // Task 0: a watchdog thread sends "early" while the task itself never returns; task 1
+    // returns its own result as usual. Outside a child finishChildEarly does nothing.
+    EXPECT_FALSE(kinosteer::harness::inChildProcess());
+    EXPECT_FALSE(kinosteer::harness::finishChildEarly("ignored"));
     ProcessLimits limits;
     limits.jobs = 2;
-    std::size_t doneCount = 0, startedCount = 0;
-    std::thread alarm([] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));
-        kill(getpid(), SIGTERM);
-    });
+    limits.killAfterSeconds = 20.0;
     const auto t0 = std::chrono::steady_clock::now();
-    int caught = 0;
-    try
-    {
-        kinosteer::harness::runInChildren(
-            5, limits,
-            [&](std::size_t) -> std::string {
-                const pid_t me = getpid();
-                if (write(pids[1], &me, sizeof me) != static_cast<ssize_t>(sizeof me))
-                    return "no pid";
-                if (getpgid(0) != me)
-                    return "not in its own process group";
-                std::this_thread::sleep_for(std::chrono::seconds(30));
-                return "survived";
-            },
-            [&](ChildOutcome) { ++doneCount; }, [&](std::size_t) { ++startedCount; });
-    }
-    catch (const kinosteer::harness::Interrupted &e)
-    {
-        caught = e.signal();
-        EXPECT_NE(std::string(e.what()).find("interrupted by SIGTERM"), std::string::npos) << e.what();
-    }
-    alarm.join();
-    EXPECT_EQ(caught, SIGTERM);
-    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
-    EXPECT_EQ(doneCount, 0u);
-    EXPECT_EQ(startedCount, 2u);
-    close(pids[1]);
-    pid_t pid = 0;
-    int children = 0;
-    while (read(pids[0], &pid, sizeof pid) == static_cast<ssize_t>(sizeof pid))
-    {
-        ++children;
-        EXPECT_EQ(kill(pid, 0), -1) << "child " << pid << " still exists";
-        EXPECT_EQ(errno, ESRCH);
-    }
-    close(pids[0]);
-    EXPECT_EQ(children, 2);
-    // The previous SIGTERM handling is back (the default: this process would end), so the
-    // pool works again afterwards.
-    struct sigaction now;
-    sigaction(SIGTERM, nullptr, &now);
-    EXPECT_EQ(now.sa_handler, SIG_DFL);
-    EXPECT_EQ(runAll(1, ProcessLimits{}, [](std::size_t) { return std::string("again"); }).at(0).bytes, "again");
+    const auto out = runAll(2, limits, [](std::size_t i) -> std::string {
+        if (!kinosteer::harness::inChildProcess())
+            return "not in a child";
+        if (i == 0)
+        {
+            std::thread([] {
+                std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                kinosteer::harness::finishChildEarly("early");
+            }).detach();
+            std::this_thread::sleep_for(std::chrono::seconds(30));
+            return "late";
+        }
+        return "own";
+    });
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 10.0);
+    ASSERT_EQ(out.size(), 2u);
+    EXPECT_EQ(out.at(0).bytes, "early");
+    EXPECT_TRUE(out.at(0).finished()) << out.at(0).describe();
+    EXPECT_EQ(out.at(1).bytes, "own");
+    EXPECT_TRUE(out.at(1).finished()) << out.at(1).describe();
 }
 
 TEST(ProcessPool, StartsAreToldInOrderAndTicksComeWhileChildrenRun)

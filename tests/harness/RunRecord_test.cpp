@@ -34,6 +34,7 @@ namespace
         r.warnings = 5;
         r.errors = (std::uint64_t(1) << 40) + 3;
         r.memoryExceeded = true;
+        r.stoppedAtGrace = true;
         r.residentAtStop = 612.25;
         r.residentAtStart = 30.5;
         r.solved = true;
@@ -68,6 +69,7 @@ namespace
         EXPECT_EQ(a.warnings, b.warnings);
         EXPECT_EQ(a.errors, b.errors);
         EXPECT_EQ(a.memoryExceeded, b.memoryExceeded);
+        EXPECT_EQ(a.stoppedAtGrace, b.stoppedAtGrace);
         EXPECT_TRUE(sameDouble(a.residentAtStop, b.residentAtStop));
         EXPECT_TRUE(sameDouble(a.residentAtStart, b.residentAtStart));
     }
