@@ -128,6 +128,47 @@ namespace
                 std::filesystem::remove(c, ec);
     }
 
+    /// The output folders this run created (deepest first), for onSignalOutsideRuns.
+    std::vector<std::string> gCreatedFolders;
+
+    /// SIGINT, SIGTERM or SIGHUP while no run's process goes (the process pool catches them
+    /// while runs go, and throws Interrupted): the folders this run created are removed where
+    /// empty, then the signal ends the program. Async-signal-safe calls only.
+    extern "C" void onSignalOutsideRuns(int sig)
+    {
+        const char *name = sig == SIGINT ? "SIGINT\n" : sig == SIGTERM ? "SIGTERM\n" : "SIGHUP\n";
+        const char head[] = "kinosteer_benchmark: interrupted by ";
+        ssize_t ignored = ::write(STDERR_FILENO, head, sizeof head - 1);
+        ignored = ::write(STDERR_FILENO, name, std::strlen(name));
+        (void)ignored;
+        for (const std::string &dir : gCreatedFolders)
+            ::rmdir(dir.c_str());
+        std::signal(sig, SIG_DFL);
+        std::raise(sig);  // delivered as the handler returns: the default action, 128 + sig
+    }
+
+    /// Probes the output folder (probeOutput) and, from then on, has SIGINT, SIGTERM and
+    /// SIGHUP remove the folders it created (a signal the caller ignores, say SIGHUP under
+    /// nohup, stays ignored).
+    std::vector<std::filesystem::path> probeOutputAndGuard(const std::string &dir)
+    {
+        const BlockedSignals blocked;  // a signal meanwhile comes once the handler is in place
+        std::vector<std::filesystem::path> created = probeOutput(dir);
+        for (const auto &c : created)
+            gCreatedFolders.push_back(c.string());
+        struct sigaction sa;
+        std::memset(&sa, 0, sizeof sa);
+        sa.sa_handler = onSignalOutsideRuns;
+        sigemptyset(&sa.sa_mask);
+        for (int sig : {SIGINT, SIGTERM, SIGHUP})
+        {
+            struct sigaction old;
+            if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler != SIG_IGN)
+                sigaction(sig, &sa, nullptr);
+        }
+        return created;
+    }
+
     /// --list-systems: every plugin found, with its description.
     int listSystems(const std::string &pluginPath)
     {
@@ -304,7 +345,7 @@ int main(int argc, char **argv)
                 output = (std::filesystem::path(cfg.directory()) / fromConfig).lexically_normal().string();
         }
         // A folder that cannot be written is found before anything is planned (and by --check).
-        created = probeOutput(output);
+        created = probeOutputAndGuard(output);
         BenchmarkResult result = runBenchmark(cfg, opt);
         if (opt.checkOnly)
             removeCreated(created);

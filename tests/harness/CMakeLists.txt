@@ -94,6 +94,14 @@ if(TARGET kinosteer_benchmark)
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DCONFIG=${_tiny}
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output_folder -P ${CMAKE_CURRENT_SOURCE_DIR}/output_folder.cmake)
   set_tests_properties(harness_output_folder PROPERTIES LABELS harness ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+  # The planner parameter nearest_neighbors = steering | ompl in a config, read back from the
+  # log: OMPL's GNAT (metric Reeds–Shepp) or SqrtApprox (Dubins), Kinosteer's structure by
+  # default; a bad value refused with file:line.
+  add_test(NAME harness_nearest_neighbors_parameter
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DBASE=${_tiny}
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/nearest_neighbors -P ${CMAKE_CURRENT_SOURCE_DIR}/nearest_neighbors.cmake)
+  set_tests_properties(harness_nearest_neighbors_parameter PROPERTIES LABELS harness
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
   # SIGINT, SIGTERM and SIGHUP to a running benchmark: exit status 128 + the signal, no run's
   # process left, the output folder the run created removed (issue 14).
   foreach(_sig INT TERM HUP)
@@ -103,6 +111,12 @@ if(TARGET kinosteer_benchmark)
     set_tests_properties(harness_interrupt_sig${_sig} PROPERTIES LABELS harness TIMEOUT 60
       ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
   endforeach()
+  # SIGINT at 26 moments of the first 0.2 s, before and while the runs start.
+  add_test(NAME harness_interrupt_sweep
+    COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DSIG=INT -DSWEEP=1
+      -DWORK=${CMAKE_CURRENT_BINARY_DIR}/interrupt_sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.cmake)
+  set_tests_properties(harness_interrupt_sweep PROPERTIES LABELS harness TIMEOUT 60
+    ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 
   add_test(NAME harness_missing_config COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@/nonexistent/x.cfg
            -DEXPECT_RC=1 "-DEXPECT_STDERR=/nonexistent/x.cfg: cannot open config file" -P ${KINOSTEER_CLI_CHECK})
@@ -205,7 +219,8 @@ if(TARGET kinosteer_benchmark AND TARGET kinosteer_report)
     ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 endif()
 
-# Sanitizer builds cannot enforce an address-space limit (see kEnforceMemoryLimit in
+# Sanitizer builds do not enforce mem_limit: ASan's shadow memory and quarantine stay
+# resident, so resident memory no longer measures the planner (kEnforceMemoryLimit in
 # src/harness/ProblemBuilder.h).
 if(TARGET kinosteer_benchmark AND NOT KINOSTEER_SANITIZE)
   add_test(NAME harness_memory_limit_recorded

@@ -2,7 +2,7 @@
 # A signal to a running kinosteer_benchmark (issue 14): every run's process is killed, the
 # output folder it created is removed, and it ends as a program the signal stopped (the
 # shell sees 128 + the signal), saying so.
-#   -DBENCH=exe -DWORK=dir -DSIG=INT|TERM|HUP
+#   -DBENCH=exe -DWORK=dir -DSIG=INT|TERM|HUP [-DSWEEP=1: the signal at 26 moments of the start]
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
 set(number_INT 2)
@@ -43,6 +43,39 @@ seed = 3
 rrt =
 ")
 set(out "${WORK}/made/by/the/run")
+set(ENV{BENCH} "${BENCH}")
+set(ENV{CFG} "${config}")
+set(ENV{OUT} "${out}")
+set(ENV{WORK} "${WORK}")
+set(ENV{SIG} "${SIG}")
+
+if(SWEEP)
+  # The signal at every moment of the first 0.2 s (every 8 ms): before the output folder is
+  # made, while plugins load and the problem is built, as the runs start. Wherever it lands,
+  # the status is 128 + the signal and neither a folder nor a process is left.
+  set(script [=[
+  for i in $(seq 0 25); do
+    d=$(printf '0.%03d' $((i * 8)))
+    (set -m; "$BENCH" "$CFG" --quiet --jobs 2 --output "$OUT" 2> "$WORK/stderr.txt" & pid=$!
+     sleep "$d"; kill -s "$SIG" "$pid"; wait "$pid"; echo "rc=$?" > "$WORK/rc.txt") 2> /dev/null
+    rc=$(cat "$WORK/rc.txt")
+    echo "after $d s: $rc, $(head -n 1 "$WORK/stderr.txt")"
+    [ "$rc" = "rc=$EXPECT_RC" ] || echo "FAIL: $rc after $d s"
+    [ -e "$WORK/made" ] && { echo "FAIL: $(find "$WORK/made") left after $d s"; rm -rf "$WORK/made"; }
+    left=$(pgrep -f -- "$CFG") && { echo "FAIL: processes $left left after $d s"; pkill -KILL -f -- "$CFG"; }
+  done
+  echo done
+  ]=])
+  set(ENV{EXPECT_RC} "${expect_rc}")
+  execute_process(COMMAND bash -c "${script}" RESULT_VARIABLE shell_rc OUTPUT_VARIABLE shell_out
+                  ERROR_VARIABLE shell_err TIMEOUT 60)
+  message(STATUS "${shell_out}${shell_err}")
+  if(shell_out MATCHES "FAIL" OR NOT shell_out MATCHES "\ndone\n$")
+    message(FATAL_ERROR "SIG${SIG} at some moment left something behind or ended otherwise:\n${shell_out}${shell_err}")
+  endif()
+  return()
+endif()
+
 # set -m: the benchmark runs as a job of its own, so that SIGINT is not ignored as it is for
 # a background command without job control. The signal goes half a second after two
 # children run (pgrep finds the benchmark and two more).
@@ -63,11 +96,6 @@ wait "$pid"
 echo "rc=$?"
 ]=])
 string(TIMESTAMP t0 "%s")
-set(ENV{BENCH} "${BENCH}")
-set(ENV{CFG} "${config}")
-set(ENV{OUT} "${out}")
-set(ENV{WORK} "${WORK}")
-set(ENV{SIG} "${SIG}")
 execute_process(COMMAND bash -c "${script}"
                 RESULT_VARIABLE shell_rc OUTPUT_VARIABLE shell_out ERROR_VARIABLE shell_err TIMEOUT 60)
 string(TIMESTAMP t1 "%s")
