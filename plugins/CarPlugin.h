@@ -19,9 +19,13 @@ namespace kinosteer::plugins
     inline std::vector<plugin::KeyDoc> carKeys()
     {
         using defaults::withDefault;
-        return {{"turningradius", withDefault("turning radius ρ in metres, OMPL.app's key", defaults::car::kTurningRadius)},
-                {"speed", withDefault("forward speed of the car in m/s", defaults::car::kSpeed)},
-                {"propagation_step", "control propagation step in seconds (default 0.1)"},
+        return {{"turningradius", withDefault("turning radius ρ in metres, OMPL.app's key; usable range 1e-6 to 1e6 "
+                                              "times the workspace's diagonal L",
+                                              defaults::car::kTurningRadius)},
+                {"speed", withDefault("forward speed of the car in m/s; usable range 1e-6 to 1e6 times L per second",
+                                      defaults::car::kSpeed)},
+                {"propagation_step", "control propagation step in seconds (default 0.1); usable range 1e-6 to 1e6 "
+                                     "times L / speed"},
                 {"alternative_words", "steered control planners try up to this many longer words when the "
                                       "shortest collides (default 0: shortest only)"},
                 {"min_control_steps", "minimum control duration in steps (default 1)"},
@@ -29,6 +33,13 @@ namespace kinosteer::plugins
     }
 
     using plugin::positiveNumber;
+
+    /// The car's turning radius: turningradius, 1e-6 to 1e6 times the workspace's diagonal.
+    inline double carTurningRadius(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds)
+    {
+        return plugin::scaledNumber(keys, "turningradius", defaults::car::kTurningRadius,
+                                    plugin::workspaceDiagonal(keys, bounds), "m", "the workspace's diagonal");
+    }
 
     /// Fills the parts of a car setup that do not depend on Dubins vs Reeds–Shepp.
     /// @param controlStateSpace the state space of the control planners (their nearest
@@ -40,7 +51,9 @@ namespace kinosteer::plugins
                                  std::shared_ptr<Space> controlStateSpace = nullptr)
     {
         const double rho = space->turningRadius();
-        const double speed = positiveNumber(keys, "speed", defaults::car::kSpeed);
+        const double diagonal = plugin::workspaceDiagonal(keys, bounds);
+        const double speed =
+            plugin::scaledNumber(keys, "speed", defaults::car::kSpeed, diagonal, "m/s", "the workspace's diagonal per second");
         space->setBounds(bounds);
         if (!controlStateSpace)
             controlStateSpace = space;
@@ -93,7 +106,7 @@ namespace kinosteer::plugins
                 return p;
             };
         }
-        plugin::readPropagationKeys(keys, s);
+        plugin::readPropagationKeys(keys, s, diagonal / speed);
         s.pose = [](const ompl::base::State *st) { return poseOf(st); };
         s.setPose = [](ompl::base::State *st, const Pose2 &p) { kinosteer::setPose(st, p); };
         s.symmetric = space->hasSymmetricDistance();

@@ -31,7 +31,7 @@ namespace kinosteer::plugins
         }
         plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
         {
-            const double rho = positiveNumber(keys, "turningradius", defaults::car::kTurningRadius);
+            const double rho = carTurningRadius(keys, bounds);
             const bool symmetric = plugin::wholeNumber(keys, "symmetric", 0, 0, 1) == 1;
             auto space = std::make_shared<DubinsStateSpace>(rho, symmetric);
             // The dynamics only drive forward: the control planners measure with the forward

@@ -37,6 +37,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 #include "kinosteer/collision/PathTraversal.h"
@@ -59,6 +60,9 @@ namespace kinosteer::plugins
         /// the fixed-final-state connections, so that a state on an accepted connection that
         /// touches |vᵢ| = v_max is never rejected for rounding.
         constexpr double kSpeedSlack = FixedFinalStateSteering<kAxes>::kLimitSlack;
+
+        /// The usable range of each LQR weight (lqr.q_position, lqr.q_velocity, lqr.r).
+        constexpr double kWeightLow = 1e-5, kWeightHigh = 1e5;
 
         Vector vectorOf(const ompl::base::State *s)
         {
@@ -139,18 +143,25 @@ namespace kinosteer::plugins
         {
             using defaults::withDefault;
             namespace d = defaults::double_integrator;
-            return {{"a_max", withDefault("acceleration bound per axis |a_i| <= a_max, m/s^2", d::kAMax)},
-                    {"v_max", withDefault("speed bound per axis |v_i| <= v_max, m/s", d::kVMax)},
+            return {{"a_max", withDefault("acceleration bound per axis |a_i| <= a_max, m/s^2; usable range 1e-6 to "
+                                          "1e6 times the workspace's diagonal L per second squared",
+                                          d::kAMax)},
+                    {"v_max", withDefault("speed bound per axis |v_i| <= v_max, m/s; usable range 1e-6 to 1e6 times "
+                                          "L per second",
+                                          d::kVMax)},
                     {"energy_weight",
                      withDefault("r of the fixed-final-state cost tau + r*integral(|a|^2), s^5/m^2", d::kEnergyWeight)},
-                    {"lqr.q_position", withDefault("LQR state weight on the positions, Q = diag(q_p I, q_v I)", d::kQPosition)},
-                    {"lqr.q_velocity", withDefault("LQR state weight on the velocities", d::kQVelocity)},
-                    {"lqr.r", withDefault("LQR control weight, R = r I", d::kLqrR)},
+                    {"lqr.q_position", withDefault("LQR state weight on the positions, Q = diag(q_p I, q_v I); "
+                                                   "usable range [1e-5, 1e5] like every LQR weight",
+                                                   d::kQPosition)},
+                    {"lqr.q_velocity", withDefault("LQR state weight on the velocities, in [1e-5, 1e5]", d::kQVelocity)},
+                    {"lqr.r", withDefault("LQR control weight, R = r I, in [1e-5, 1e5]", d::kLqrR)},
                     {"lqr.piece_steps", "longest LQR steering piece of steer(), in propagation steps (default 10)"},
                     {"control_distance",
                      "distance of the control planners: lqr (cost-to-go (x-y)'P(x-y), default) or "
                      "fixed_final_state (the optimal connection cost)"},
-                    {"propagation_step", "control propagation step in seconds (default 0.1)"},
+                    {"propagation_step", "control propagation step in seconds (default 0.1); usable range 1e-6 to "
+                                         "1e6 times L / v_max"},
                     {"min_control_steps", "minimum control duration in steps (default 1)"},
                     {"max_control_steps", "maximum control duration in steps (default 50)"}};
         }
@@ -169,19 +180,43 @@ namespace kinosteer::plugins
                 limits.pHigh(i) = bounds.high[i];
             }
             namespace d = defaults::double_integrator;
-            limits.aMax = positive("a_max", d::kAMax);
-            limits.vMax = positive("v_max", d::kVMax);
+            const double diagonal = plugin::workspaceDiagonal(keys, bounds);
+            limits.aMax = plugin::scaledNumber(keys, "a_max", d::kAMax, diagonal, "m/s^2",
+                                               "the workspace's diagonal per second squared");
+            limits.vMax = plugin::scaledNumber(keys, "v_max", d::kVMax, diagonal, "m/s",
+                                               "the workspace's diagonal per second");
             const double energyWeight = positive("energy_weight", d::kEnergyWeight);
-            const double qp = positive("lqr.q_position", d::kQPosition);
-            const double qv = positive("lqr.q_velocity", d::kQVelocity);
-            const double lqrR = positive("lqr.r", d::kLqrR);
+            // The LQR weights only matter relative to each other (P scales with them). In
+            // [1e-5, 1e5] every ratio of two stays within 1e10, which the Riccati solver
+            // solves; from about 1e12 it refuses (Q, A) as undetectable, from about 1e100 its
+            // solution is not stabilizing.
+            auto weight = [&](const char *k, double fallback) {
+                return plugin::rangedNumber(keys, k, fallback, kWeightLow, kWeightHigh, "",
+                                            "the LQR weights are relative: in this range every ratio of two of "
+                                            "them stays within 1e10, which the Riccati solver handles");
+            };
+            const double qp = weight("lqr.q_position", d::kQPosition);
+            const double qv = weight("lqr.q_velocity", d::kQVelocity);
+            const double lqrR = weight("lqr.r", d::kLqrR);
             const int pieceSteps = static_cast<int>(wholeSteps("lqr.piece_steps", 10));
             const std::string controlDistance = keys.string("control_distance", "lqr");
             if (controlDistance != "lqr" && controlDistance != "fixed_final_state")
                 keys.fail("control_distance", "must be lqr or fixed_final_state, got '" + controlDistance + "'");
 
             auto space = std::make_shared<Space>(limits, energyWeight);
-            const LqrSteering<kAxes> lqr = LqrSteering<kAxes>::withWeights(limits, qp, qv, lqrR);
+            const LqrSteering<kAxes> lqr = [&] {
+                try
+                {
+                    return LqrSteering<kAxes>::withWeights(limits, qp, qv, lqrR);
+                }
+                catch (const std::invalid_argument &e)
+                {
+                    keys.fail("lqr.q_position", "(with lqr.q_velocity = " + plugin::formatKeyNumber(qv) +
+                                                    ", lqr.r = " + plugin::formatKeyNumber(lqrR) +
+                                                    "): the LQR gains cannot be computed: " + e.what());
+                    throw;  // not reached: Keys::fail throws
+                }
+            }();
 
             plugin::SystemSetup s;
             s.steeringSpace = space;
@@ -210,7 +245,7 @@ namespace kinosteer::plugins
                     c->as<ompl::control::RealVectorControlSpace::ControlType>()->values);
                 return stepTraversal(vectorOf(st), a, duration);
             };
-            plugin::readPropagationKeys(keys, s);
+            plugin::readPropagationKeys(keys, s, diagonal / limits.vMax);
             const double vBound = limits.vMax * (1.0 + kSpeedSlack);
             s.pose = [vBound](const ompl::base::State *st) {
                 const Vector x = vectorOf(st);

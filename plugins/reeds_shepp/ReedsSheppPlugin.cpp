@@ -25,7 +25,7 @@ namespace kinosteer::plugins
         }
         plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
         {
-            const double rho = positiveNumber(keys, "turningradius", defaults::car::kTurningRadius);
+            const double rho = carTurningRadius(keys, bounds);
             ReedsSheppCost cost;
             cost.reverseWeight = keys.number("reverse_weight", defaults::reeds_shepp::kReverseWeight);
             cost.cuspCost = keys.number("cusp_cost", defaults::reeds_shepp::kCuspCost);

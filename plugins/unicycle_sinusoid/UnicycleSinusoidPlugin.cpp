@@ -25,17 +25,30 @@ namespace kinosteer::plugins
         std::vector<plugin::KeyDoc> keys() const override
         {
             using defaults::withDefault;
-            return {{"v_max", withDefault("forward speed bound, m/s", defaults::unicycle::kVMax)},
-                    {"omega_max", withDefault("turn rate bound, rad/s", defaults::unicycle::kOmegaMax)},
-                    {"propagation_step", "control propagation step in seconds (default 0.1)"},
+            return {{"v_max", withDefault("forward speed bound, m/s; usable range 1e-6 to 1e6 times the workspace's "
+                                          "diagonal L per second",
+                                          defaults::unicycle::kVMax)},
+                    {"omega_max", withDefault("turn rate bound, rad/s; usable range: the turning radius "
+                                              "v_max/omega_max is 1e-6 to 1e6 times L",
+                                              defaults::unicycle::kOmegaMax)},
+                    {"propagation_step", "control propagation step in seconds (default 0.1); usable range 1e-6 to "
+                                         "1e6 times L / v_max"},
                     {"min_control_steps", "minimum control duration in steps (default 1)"},
                     {"max_control_steps", "maximum control duration in steps (default 50)"}};
         }
         plugin::SystemSetup create(const plugin::Keys &keys, const ompl::base::RealVectorBounds &bounds) const override
         {
-            auto positive = [&](const char *k, double fallback) { return plugin::positiveNumber(keys, k, fallback); };
-            const double vMax = positive("v_max", defaults::unicycle::kVMax),
-                         omegaMax = positive("omega_max", defaults::unicycle::kOmegaMax);
+            // Ranges at the workspace's scale L: v_max in [1e-6, 1e6]·L/s and the turning
+            // radius v_max/omega_max in [1e-6, 1e6]·L, so omega_max ∈ v_max/L·[1e-6, 1e6].
+            const double diagonal = plugin::workspaceDiagonal(keys, bounds);
+            const double vMax = plugin::scaledNumber(keys, "v_max", defaults::unicycle::kVMax, diagonal, "m/s",
+                                                     "the workspace's diagonal per second");
+            const double omegaMax = plugin::rangedNumber(
+                keys, "omega_max", defaults::unicycle::kOmegaMax, vMax / (plugin::kUsableScaleHigh * diagonal),
+                vMax / (plugin::kUsableScaleLow * diagonal), "rad/s",
+                "given v_max = " + plugin::formatKeyNumber(vMax) +
+                    " m/s: the turning radius v_max/omega_max must be 1e-6 to 1e6 times the workspace's diagonal, " +
+                    plugin::formatKeyNumber(diagonal, 3) + " m");
             auto space = std::make_shared<UnicycleSinusoidStateSpace>(vMax, omegaMax);
             space->setBounds(bounds);
             plugin::SystemSetup s;
@@ -73,7 +86,7 @@ namespace kinosteer::plugins
                 return std::make_unique<collision::FunctionTraversal>(
                     duration, [p, u, start](double t) { return p->propagatePose(start, *u, t); }, vMax, omegaMax);
             };
-            plugin::readPropagationKeys(keys, s);
+            plugin::readPropagationKeys(keys, s, diagonal / vMax);
             s.pose = [](const ompl::base::State *st) { return poseOf(st); };
             s.setPose = [](ompl::base::State *st, const Pose2 &p) { kinosteer::setPose(st, p); };
             s.symmetric = false;

@@ -24,3 +24,9 @@ target_compile_definitions(plugins_Abi_test PRIVATE KINOSTEER_MISMATCHED_PLUGIN_
 add_dependencies(plugins_Abi_test kinosteer_plugins ${_mismatched_targets})
 set_tests_properties(plugins_Abi_test PROPERTIES
   ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}" LABELS plugins)
+
+# Degenerate system parameters refused with their usable range; the range ends still connect.
+kinosteer_add_test(plugins_ParameterRange_test SOURCES ParameterRange_test.cpp LABELS plugins)
+add_dependencies(plugins_ParameterRange_test kinosteer_plugins)
+set_tests_properties(plugins_ParameterRange_test PROPERTIES
+  ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")

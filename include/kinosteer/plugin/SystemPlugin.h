@@ -23,8 +23,8 @@
 #include <boost/config.hpp>
 
 #include <atomic>
+#include <charconv>
 #include <cmath>
-
 #include <functional>
 #include <memory>
 #include <string>
@@ -116,6 +116,72 @@ namespace kinosteer::plugin
         return v;
     }
 
+    /// @p v for a message, locale-free: the shortest text that reads back as @p v, or with
+    /// @p digits significant digits when @p digits > 0.
+    inline std::string formatKeyNumber(double v, int digits = 0)
+    {
+        char buf[64];
+        const auto r = digits > 0 ? std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, digits)
+                                  : std::to_chars(buf, buf + sizeof buf, v);
+        return std::string(buf, r.ptr);
+    }
+
+    /// The ends of the usable range of a parameter, relative to its natural unit: 1e-6 to
+    /// 1e6 times it. Outside it a system degenerates at the workspace's scale (a turning
+    /// radius of 1e-200 m makes one propagation step's continuous collision check endless).
+    inline constexpr double kUsableScaleLow = 1e-6;
+    /// See kUsableScaleLow.
+    inline constexpr double kUsableScaleHigh = 1e6;
+
+    /// The length scale systems measure their parameters against: the diagonal of the first
+    /// two dimensions of @p bounds (the workspace's x and y), in metres.
+    /// @throws std::runtime_error (Keys::fail on volume.max.x) unless it is finite and > 0.
+    inline double workspaceDiagonal(const Keys &keys, const ompl::base::RealVectorBounds &bounds)
+    {
+        double d = 0.0;
+        if (bounds.low.size() >= 2 && bounds.high.size() >= 2)
+            d = std::hypot(bounds.high[0] - bounds.low[0], bounds.high[1] - bounds.low[1]);
+        if (!(d > 0.0) || !std::isfinite(d))
+            keys.fail("volume.max.x", "gives a workspace diagonal of " + formatKeyNumber(d) +
+                                          " m: systems need a finite diagonal > 0 (volume.min.x/y < volume.max.x/y)");
+        return d;
+    }
+
+    /// keys.number(@p key, @p fallback), which must be finite and in [@p low, @p high]; else
+    /// Keys::fail with "= V is outside the usable range [LOW, HIGH] UNITS (WHY)" (a value
+    /// ≤ 0 when @p low > 0: "must be a finite number > 0, got V (the usable range …)").
+    /// @param units the units of the value and the range, e.g. "m/s" (empty: none)
+    /// @param why where the range comes from, e.g. "1e-6 to 1e6 times the workspace's diagonal, 28.3 m"
+    inline double rangedNumber(const Keys &keys, const std::string &key, double fallback, double low, double high,
+                               const std::string &units, const std::string &why)
+    {
+        const double v = keys.number(key, fallback);
+        if (!(v >= low && v <= high) || !std::isfinite(v))
+        {
+            const std::string range = "usable range [" + formatKeyNumber(low, 3) + ", " + formatKeyNumber(high, 3) +
+                                      "]" + (units.empty() ? "" : " " + units) + " (" + why + ")";
+            if (low > 0.0 && v <= 0.0)
+                keys.fail(key, "must be a finite number > 0, got " + formatKeyNumber(v) + " (the " + range + ")");
+            keys.fail(key, "= " + formatKeyNumber(v) + " is outside the " + range);
+        }
+        return v;
+    }
+
+    /// keys.number(@p key, @p fallback) for a parameter whose natural scale is @p unit (the
+    /// workspace's diagonal for a length, the diagonal per second for a speed, …): it must be
+    /// finite and in [1e-6·unit, 1e6·unit] (kUsableScaleLow, kUsableScaleHigh), else
+    /// Keys::fail naming the range, e.g. "= 1e-200 is outside the usable range [2.83e-05,
+    /// 2.83e+07] m (1e-6 to 1e6 times the workspace's diagonal, 28.3 m)".
+    /// @param units the units of the value, e.g. "m"
+    /// @param unitText what @p unit is, e.g. "the workspace's diagonal" (its value and
+    ///        @p units are appended)
+    inline double scaledNumber(const Keys &keys, const std::string &key, double fallback, double unit,
+                               const std::string &units, const std::string &unitText)
+    {
+        return rangedNumber(keys, key, fallback, kUsableScaleLow * unit, kUsableScaleHigh * unit, units,
+                            "1e-6 to 1e6 times " + unitText + ", " + formatKeyNumber(unit, 3) + " " + units);
+    }
+
     /// keys.number(@p key, @p fallback), which must be a whole number in [@p low, @p high].
     inline unsigned int wholeNumber(const Keys &keys, const std::string &key, double fallback, unsigned int low,
                                     unsigned int high)
@@ -136,9 +202,16 @@ namespace kinosteer::plugin
 
     /// Reads propagation_step (s, default 0.1) and min/max_control_steps (whole steps,
     /// defaults 1 and 50, min ≤ max) into @p setup.
-    inline void readPropagationKeys(const Keys &keys, SystemSetup &setup)
+    /// @param timeScale the system's time scale in seconds (the time to cross the workspace's
+    ///        diagonal at its speed): propagation_step must be 1e-6 to 1e6 times it
+    ///        (scaledNumber()); 0: any finite step > 0.
+    inline void readPropagationKeys(const Keys &keys, SystemSetup &setup, double timeScale = 0.0)
     {
-        setup.propagationStep = positiveNumber(keys, "propagation_step", 0.1);
+        setup.propagationStep =
+            timeScale > 0.0
+                ? scaledNumber(keys, "propagation_step", 0.1, timeScale, "s",
+                               "the time to cross the workspace's diagonal at the system's speed")
+                : positiveNumber(keys, "propagation_step", 0.1);
         setup.minControlSteps = wholeNumber(keys, "min_control_steps", 1, 1, 1000000);
         setup.maxControlSteps = wholeNumber(keys, "max_control_steps", 50, 1, 1000000);
         if (setup.maxControlSteps < setup.minControlSteps)
