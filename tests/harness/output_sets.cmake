@@ -55,8 +55,13 @@ function(expect_unchanged dir before what)
 endfunction()
 
 function(expect_named what)
-  if(NOT err MATCHES "error: cannot replace [^\n]*/report\\.html: it is a directory")
-    message(FATAL_ERROR "${what}: the error does not name report.html: ${err}")
+  set(file report.html)
+  if(ARGC GREATER 1)
+    set(file "${ARGV1}")
+  endif()
+  string(REPLACE "." "\\." file_regex "${file}")
+  if(NOT err MATCHES "error: cannot replace [^\n]*/${file_regex}: it is a directory")
+    message(FATAL_ERROR "${what}: the error does not name ${file}: ${err}")
   endif()
 endfunction()
 
@@ -69,7 +74,7 @@ set(quick --quiet --run-count 1 --time-limit 0.1)
 
 # kinosteer_benchmark: log, drawing, console, summary.json, report.html and .path files.
 set(dir "${WORK}/bench")
-prepare("${dir}" tiny.log tiny.paths tiny.console summary.json)
+prepare("${dir}" tiny.log tiny.paths tiny.console summary.json "tiny_geometric_RRT[analytical]_0.path")
 snapshot("${dir}" before)
 run(nonzero "${BENCH}" "${cfg}" ${quick} --output "${dir}")
 expect_named(kinosteer_benchmark)
@@ -87,6 +92,16 @@ endif()
 set(shards "${WORK}/shards")
 run(0 "${BENCH}" "${cfg}" ${quick} --output "${shards}" --shard 0/2)
 run(0 "${BENCH}" "${cfg}" ${quick} --output "${shards}" --shard 1/2)
+
+# A shard's set (log, drawing, console, saved paths; no report): its console a folder.
+set(dir "${WORK}/shard")
+file(MAKE_DIRECTORY "${dir}/tiny.shard0of2.console")
+file(WRITE "${dir}/tiny.shard0of2.log" "previous tiny.shard0of2.log\n")
+file(WRITE "${dir}/tiny.shard0of2.paths" "previous tiny.shard0of2.paths\n")
+snapshot("${dir}" before)
+run(nonzero "${BENCH}" "${cfg}" ${quick} --output "${dir}" --shard 0/2)
+expect_named("kinosteer_benchmark --shard" tiny.shard0of2.console)
+expect_unchanged("${dir}" "${before}" "kinosteer_benchmark --shard")
 
 # kinosteer_report: summary.json and report.html.
 set(dir "${WORK}/report")
