@@ -115,3 +115,29 @@ if(TARGET kinosteer_demo)
            "-DEXPECT_STDERR=--time must be a number > 0, got '-1'" -P ${KINOSTEER_CLI_CHECK})
   set_tests_properties(cli_kinosteer_demo_bad_time PROPERTIES LABELS cli)
 endif()
+
+# kinosteer_benchmark --check refuses degenerate system parameters (the plugins' usable
+# ranges, relative to the workspace's diagonal: 21.3 m in tiny.cfg) with file:line, key and
+# range, and writes nothing; without the check a turning radius of 1e-200 m made one run of a
+# control planner take about 30 s.
+if(TARGET kinosteer_benchmark)
+  function(kinosteer_cli_degenerate name to regex)
+    add_test(NAME cli_check_degenerate_${name}
+      COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark>
+        -DBASE=${PROJECT_SOURCE_DIR}/tests/harness/data/tiny.cfg -DWORK=${CMAKE_CURRENT_BINARY_DIR}/degenerate_${name}
+        "-DFROM=system = dubins\nturningradius = 1.0" "-DTO=${to}" -DEXPECT_RC=1 "-DEXPECT_STDERR=${regex}"
+        -DEXTRA=--check -P ${PROJECT_SOURCE_DIR}/tests/harness/run_harness_case.cmake)
+    set_tests_properties(cli_check_degenerate_${name} PROPERTIES LABELS cli
+      ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
+  endfunction()
+  kinosteer_cli_degenerate(turning_radius "system = dubins\nturningradius = 1e-200"
+    "case.cfg:5: key 'turningradius' = 1e-200 is outside the usable range \\[2.13e-05, 2.13e\\+07\\] m \\(1e-6 to 1e6 times the workspace's diagonal, 21.3 m\\)")
+  kinosteer_cli_degenerate(speed "system = reeds_shepp\nturningradius = 1.0\nspeed = 1e300"
+    "case.cfg:6: key 'speed' = 1e\\+300 is outside the usable range \\[2.13e-05, 2.13e\\+07\\] m/s")
+  kinosteer_cli_degenerate(omega_max "system = unicycle_sinusoid\nomega_max = 1e-300"
+    "case.cfg:5: key 'omega_max' = 1e-300 is outside the usable range \\[4.7e-08, 4.7e\\+04\\] rad/s \\(given v_max = 1 m/s: the turning radius v_max/omega_max must be 1e-6 to 1e6 times the workspace's diagonal, 21.3 m\\)")
+  kinosteer_cli_degenerate(lqr_weight "system = lqr_double_integrator\nlqr.r = 1e-300"
+    "case.cfg:5: key 'lqr.r' = 1e-300 is outside the usable range \\[1e-05, 1e\\+05\\]")
+  kinosteer_cli_degenerate(propagation_step "system = lqr_double_integrator\npropagation_step = 1e-300"
+    "case.cfg:5: key 'propagation_step' = 1e-300 is outside the usable range \\[1.06e-05, 1.06e\\+07\\] s")
+endif()
