@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -24,6 +25,36 @@ namespace kinosteer::harness
     }
 
     BlockedSignals::~BlockedSignals() { pthread_sigmask(SIG_SETMASK, &previous_, nullptr); }
+
+    std::vector<std::string> createFolders(const std::string &dir)
+    {
+        namespace fs = std::filesystem;
+        std::vector<std::string> created;
+        std::error_code ec;
+        const fs::path p = fs::absolute(fs::path(dir), ec).lexically_normal();
+        if (!ec)
+            for (fs::path q = p; !q.empty() && !fs::exists(q, ec); q = q.parent_path())
+            {
+                created.push_back(q.string());
+                if (q == q.parent_path())
+                    break;
+            }
+        if (!ec)
+            fs::create_directories(p, ec);
+        if (ec || !fs::is_directory(p))
+        {
+            removeCreatedFolders(created);
+            throw std::runtime_error("cannot create output directory " + dir + ": " +
+                                     (ec ? ec.message() : std::string("it is not a folder")));
+        }
+        return created;
+    }
+
+    void removeCreatedFolders(const std::vector<std::string> &created) noexcept
+    {
+        for (const std::string &c : created)
+            ::rmdir(c.c_str());  // only an empty folder goes
+    }
 
     OutputSet::~OutputSet()
     {

@@ -29,6 +29,15 @@ namespace kinosteer::harness
         sigset_t previous_;
     };
 
+    /// Creates the folder @p dir and its missing parents; returns those it created, deepest
+    /// first, for removeCreatedFolders.
+    /// @throws std::runtime_error "cannot create output directory DIR: REASON" (having removed
+    /// what it created).
+    std::vector<std::string> createFolders(const std::string &dir);
+
+    /// Removes the folders of @p created (deepest first) where they are empty.
+    void removeCreatedFolders(const std::vector<std::string> &created) noexcept;
+
     /// A set of output files written all or nothing.
     /// @code
     ///   OutputSet out;

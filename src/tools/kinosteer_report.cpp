@@ -88,19 +88,25 @@ namespace
             input.hasDrawing = true;
             const ReportFiles files = renderReport({input});
 
-            std::error_code ec;
-            std::filesystem::create_directories(output, ec);
-            if (ec)
-                throw std::runtime_error("cannot create output directory " + output + ": " + ec.message());
-            // The merged log, its sidecar and the report: all or nothing.
+            // The merged log, its sidecar and the report: all or nothing (the folders made
+            // for them go again on failure).
             std::string report;
             {
                 const BlockedSignals blocked;
-                OutputSet out;
-                out.add(log, logText.str());
-                out.add(drawingPathFor(log), drawingText.str());
-                report = addReportFiles(out, output, files);
-                out.commit();
+                const std::vector<std::string> created = createFolders(output);
+                try
+                {
+                    OutputSet out;
+                    out.add(log, logText.str());
+                    out.add(drawingPathFor(log), drawingText.str());
+                    report = addReportFiles(out, output, files);
+                    out.commit();
+                }
+                catch (...)
+                {
+                    removeCreatedFolders(created);
+                    throw;
+                }
             }
             std::cout << "merged:  " << logs.size() << " shards, " << merged.experiment.planners.size()
                       << " planners × " << merged.experiment.runCount << " runs\nlog:     " << log
@@ -166,16 +172,22 @@ int main(int argc, char **argv)
             else
                 output = "kinosteer-comparison";
         }
-        std::error_code ec;
-        std::filesystem::create_directories(output, ec);
-        if (ec)
-            throw std::runtime_error("cannot create output directory " + output + ": " + ec.message());
         std::string report;
         {
+            // All or nothing; the folders made for it go again on failure.
             const BlockedSignals blocked;
-            OutputSet out;
-            report = addReportFiles(out, output, files);
-            out.commit();
+            const std::vector<std::string> created = createFolders(output);
+            try
+            {
+                OutputSet out;
+                report = addReportFiles(out, output, files);
+                out.commit();
+            }
+            catch (...)
+            {
+                removeCreatedFolders(created);
+                throw;
+            }
         }
         for (const auto &in : inputs)
             if (!in.hasDrawing)

@@ -14,6 +14,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "harness/OutputFiles.h"
 
@@ -172,4 +173,31 @@ TEST(BlockedSignals, SignalWaitsUntilTheBlockEnds)
     EXPECT_EQ(sigismember(&now, SIGINT), 0);
     EXPECT_EQ(sigismember(&now, SIGTERM), 0);
     sigaction(SIGHUP, &old, nullptr);
+}
+
+TEST(CreateFolders, CreatesMissingParentsAndRemovesThemWhenEmpty)
+{
+    const fs::path d = freshDir("folders");
+    const std::vector<std::string> created = createFolders((d / "a" / "b" / "c").string());
+    ASSERT_EQ(created.size(), 3u);
+    EXPECT_EQ(created.front(), (d / "a" / "b" / "c").string());  // deepest first
+    EXPECT_TRUE(fs::is_directory(d / "a" / "b" / "c"));
+    EXPECT_TRUE(createFolders((d / "a").string()).empty());  // nothing new
+    put(d / "a" / "kept.txt", "x");
+    removeCreatedFolders(created);
+    EXPECT_FALSE(fs::exists(d / "a" / "b"));
+    EXPECT_TRUE(fs::exists(d / "a" / "kept.txt"));  // a folder with a file stays
+    put(d / "file", "not a folder");
+    try
+    {
+        createFolders((d / "file" / "sub").string());
+        FAIL() << "a folder under a file was created";
+    }
+    catch (const std::runtime_error &e)
+    {
+        EXPECT_NE(std::string(e.what()).find("cannot create output directory " + (d / "file" / "sub").string()),
+                  std::string::npos)
+            << e.what();
+    }
+    fs::remove_all(d);
 }

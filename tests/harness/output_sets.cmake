@@ -4,6 +4,7 @@
 # naming report.html and leave the output folder as it was: no log, sidecar, summary.json,
 # saved path or temporary of this run; previous outputs of the same names byte for byte as
 # they were; an unrelated file untouched. Once the folder is gone, the same commands succeed.
+# A write that fails in a folder the tool created takes the folder away again.
 #   -DBENCH=exe -DREPORT=exe -DCONFIG=tiny.cfg -DWORK=dir
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
@@ -136,3 +137,21 @@ file(GLOB leftovers "${dir}/*.tmp.*" "${dir}/*.bak.*")
 if(log MATCHES "^previous" OR leftovers OR NOT EXISTS "${dir}/report.html")
   message(FATAL_ERROR "kinosteer_report --merge did not write its set once the folder went: leftovers ${leftovers}")
 endif()
+
+# A write that fails in a folder the tool created (files limited to 8 KB: the write gets
+# EFBIG, SIGXFSZ ignored): the error names the file and the folders made are gone again.
+function(run_limited what dir)
+  execute_process(COMMAND bash -c "trap '' XFSZ; ulimit -f 8; exec \"$@\"" limited ${ARGN}
+                  RESULT_VARIABLE got OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(got STREQUAL "0" OR NOT err MATCHES "error: cannot write ${dir}/[^\n]*: File too large")
+    message(FATAL_ERROR "${what} under a file size limit: exit ${got}, stderr: ${err}")
+  endif()
+  if(EXISTS "${WORK}/new")
+    file(GLOB_RECURSE left LIST_DIRECTORIES true "${WORK}/new/*")
+    message(FATAL_ERROR "${what} left the folders it created: ${WORK}/new ${left}")
+  endif()
+endfunction()
+run_limited(kinosteer_benchmark "${WORK}/new/a/b" "${BENCH}" "${cfg}" ${quick} --output "${WORK}/new/a/b")
+run_limited(kinosteer_report "${WORK}/new/c" "${REPORT}" "${shards}/tiny.shard0of2.log" --output "${WORK}/new/c")
+run_limited("kinosteer_report --merge" "${WORK}/new/d" "${REPORT}" --merge "${shards}/tiny.shard0of2.log"
+            "${shards}/tiny.shard1of2.log" --output "${WORK}/new/d")
