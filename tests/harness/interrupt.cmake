@@ -14,7 +14,7 @@ if(NOT number)
 endif()
 math(EXPR expect_rc "128 + ${number}")
 # Planning cannot succeed (a wall across the whole volume), so every run takes its full time
-# limit; the config's path, unique to this test, names its processes for pgrep.
+# limit; the config's path, unique to this test, names its processes (procs below).
 set(config "${WORK}/interrupt_${SIG}_case.cfg")
 file(WRITE "${config}" "[problem]
 name = walled
@@ -49,6 +49,22 @@ set(ENV{OUT} "${out}")
 set(ENV{WORK} "${WORK}")
 set(ENV{SIG} "${SIG}")
 
+# procs: the ids of the processes with the config's path among their arguments (a run's
+# process is a fork of the benchmark: it has its command line), read from /proc with bash
+# builtins only, so that no helper process is counted and procps is not needed. The paths
+# travel in the environment, not in bash's arguments, so that bash itself is not counted.
+set(procs_fn [=[
+procs() {
+  local f arg
+  for f in /proc/[0-9]*/cmdline; do
+    while IFS= read -r -d '' arg; do
+      if [ "$arg" = "$CFG" ]; then f=${f#/proc/}; echo "${f%/cmdline}"; break; fi
+    done < "$f" 2> /dev/null
+  done
+}
+count() { local n=0 p; for p in $(procs); do n=$((n + 1)); done; echo $n; }
+]=])
+
 if(SWEEP)
   # The signal at every moment of the first 0.2 s (every 8 ms): before the output folder is
   # made, while plugins load and the problem is built, as the runs start. Wherever it lands,
@@ -62,12 +78,12 @@ if(SWEEP)
     echo "after $d s: $rc, $(head -n 1 "$WORK/stderr.txt")"
     [ "$rc" = "rc=$EXPECT_RC" ] || echo "FAIL: $rc after $d s"
     [ -e "$WORK/made" ] && { echo "FAIL: $(find "$WORK/made") left after $d s"; rm -rf "$WORK/made"; }
-    left=$(pgrep -f -- "$CFG") && { echo "FAIL: processes $left left after $d s"; pkill -KILL -f -- "$CFG"; }
+    left=$(procs); [ -n "$left" ] && { echo "FAIL: processes $left left after $d s"; kill -KILL $left; }
   done
   echo done
   ]=])
   set(ENV{EXPECT_RC} "${expect_rc}")
-  execute_process(COMMAND bash -c "${script}" RESULT_VARIABLE shell_rc OUTPUT_VARIABLE shell_out
+  execute_process(COMMAND bash -c "${procs_fn}${script}" RESULT_VARIABLE shell_rc OUTPUT_VARIABLE shell_out
                   ERROR_VARIABLE shell_err TIMEOUT 60)
   message(STATUS "${shell_out}${shell_err}")
   if(shell_out MATCHES "FAIL" OR NOT shell_out MATCHES "\ndone\n$")
@@ -78,25 +94,23 @@ endif()
 
 # set -m: the benchmark runs as a job of its own, so that SIGINT is not ignored as it is for
 # a background command without job control. The signal goes half a second after two
-# children run (pgrep finds the benchmark and two more).
-# The paths travel in the environment, not in bash's arguments, so that pgrep finds the
-# benchmark and its children only (a child is a fork: it has the benchmark's command line).
+# children run (procs finds the benchmark and two more).
 set(script [=[
 set -m
 "$BENCH" "$CFG" --quiet --jobs 2 --output "$OUT" 2> "$WORK/stderr.txt" &
 pid=$!
 for i in $(seq 1 100); do
-  [ "$(pgrep -f -- "$CFG" | wc -l)" -ge 3 ] && break
+  [ "$(count)" -ge 3 ] && break
   sleep 0.1
 done
-echo "processes before: $(pgrep -f -- "$CFG" | wc -l)"
+echo "processes before: $(count)"
 sleep 0.5
 kill -s "$SIG" "$pid"
 wait "$pid"
 echo "rc=$?"
 ]=])
 string(TIMESTAMP t0 "%s")
-execute_process(COMMAND bash -c "${script}"
+execute_process(COMMAND bash -c "${procs_fn}${script}"
                 RESULT_VARIABLE shell_rc OUTPUT_VARIABLE shell_out ERROR_VARIABLE shell_err TIMEOUT 60)
 string(TIMESTAMP t1 "%s")
 file(READ "${WORK}/stderr.txt" err)
@@ -114,9 +128,9 @@ math(EXPR took "${t1} - ${t0}")
 if(took GREATER 15)
   message(FATAL_ERROR "the interrupted benchmark took ${took} s")
 endif()
-execute_process(COMMAND pgrep -f -- "${config}" OUTPUT_VARIABLE left)
+execute_process(COMMAND bash -c "${procs_fn}procs" OUTPUT_VARIABLE left)
 if(NOT left STREQUAL "")
-  execute_process(COMMAND pkill -KILL -f -- "${config}")
+  execute_process(COMMAND bash -c "${procs_fn}kill -KILL $(procs)")
   message(FATAL_ERROR "processes left behind after SIG${SIG}: ${left}")
 endif()
 if(EXISTS "${WORK}/made")
