@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 #include "kinosteer/analysis/Controllability.h"
 
@@ -67,8 +68,40 @@ namespace kinosteer::analysis
 
         double relativeAsymmetry(const Eigen::MatrixXd &M)
         {
+            // Scaled first: M − Mᵀ of entries near the largest double would overflow.
             const double scale = M.cwiseAbs().maxCoeff();
-            return scale > 0.0 ? (M - M.transpose()).cwiseAbs().maxCoeff() / scale : 0.0;
+            if (!(scale > 0.0))
+                return 0.0;
+            const Eigen::MatrixXd S = M / scale;
+            return (S - S.transpose()).cwiseAbs().maxCoeff();
+        }
+
+        /// (M + Mᵀ)/2 without overflow (M + Mᵀ of entries above half the largest double is inf).
+        Eigen::MatrixXd symmetrized(const Eigen::MatrixXd &M)
+        {
+            return 0.5 * M + 0.5 * M.transpose();
+        }
+
+        /// "NAME(i, j) = v" for the first non-finite entry of @p M (1-based), "" when none.
+        std::string firstNonFinite(const Eigen::MatrixXd &M, const char *name)
+        {
+            for (Eigen::Index i = 0; i < M.rows(); ++i)
+                for (Eigen::Index j = 0; j < M.cols(); ++j)
+                    if (!std::isfinite(M(i, j)))
+                        return std::string(name) + "(" + std::to_string(i + 1) + ", " + std::to_string(j + 1) +
+                               ") = " + (std::isnan(M(i, j)) ? "nan" : M(i, j) > 0 ? "inf" : "-inf");
+            return "";
+        }
+
+        /// "NAME(i, j) = v" for the entry of largest magnitude of @p M (1-based).
+        std::string largestEntry(const Eigen::MatrixXd &M, const char *name)
+        {
+            Eigen::Index i = 0, j = 0;
+            M.cwiseAbs().maxCoeff(&i, &j);
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "(%ld, %ld) = %.3g", static_cast<long>(i + 1), static_cast<long>(j + 1),
+                          M(i, j));
+            return std::string(name) + buf;
         }
 
         /// Scales M to ∞-norm @p target (unchanged when M = 0): ranks are scale-invariant,
@@ -77,6 +110,39 @@ namespace kinosteer::analysis
         {
             const double nrm = M.lpNorm<Eigen::Infinity>();
             return nrm > 0.0 ? Eigen::MatrixXd(M * (target / nrm)) : M;
+        }
+
+        /// "; the inputs' entries range from |X(i, j)| = a to |Y(k, l)| = b (‖BR⁻¹Bᵀ‖ = …, ‖Q‖ = …,
+        /// ‖A‖ = …): the problem is likely scaled beyond double precision, rescale the states or
+        /// inputs" — appended to the iterations' failures, which after validate() (stabilizable,
+        /// detectable, R > 0) only a problem beyond double precision causes.
+        std::string scaleHint(const Eigen::MatrixXd &A, const Eigen::MatrixXd &B, const Eigen::MatrixXd &Q,
+                              const Eigen::MatrixXd &R, double gNorm, double qNorm)
+        {
+            const std::pair<const Eigen::MatrixXd *, const char *> all[] = {{&A, "A"}, {&B, "B"}, {&Q, "Q"}, {&R, "R"}};
+            double lo = 0.0, hi = 0.0;
+            std::string loAt, hiAt;
+            for (const auto &[M, name] : all)
+                for (Eigen::Index i = 0; i < M->rows(); ++i)
+                    for (Eigen::Index j = 0; j < M->cols(); ++j)
+                    {
+                        const double v = std::fabs((*M)(i, j));
+                        if (v == 0.0)
+                            continue;
+                        const std::string at = std::string("|") + name + "(" + std::to_string(i + 1) + ", " +
+                                               std::to_string(j + 1) + ")|";
+                        if (loAt.empty() || v < lo)
+                            lo = v, loAt = at;
+                        if (hiAt.empty() || v > hi)
+                            hi = v, hiAt = at;
+                    }
+            char buf[384];
+            std::snprintf(buf, sizeof buf,
+                          "; the inputs' nonzero entries range from %s = %.3g to %s = %.3g (‖BR⁻¹Bᵀ‖ = %.3g, ‖Q‖ = "
+                          "%.3g, ‖A‖ = %.3g): the problem is likely scaled beyond double precision, rescale the "
+                          "states or inputs",
+                          loAt.c_str(), lo, hiAt.c_str(), hi, gNorm, qNorm, A.stableNorm());
+            return buf;
         }
 
         void validate(const Eigen::MatrixXd &A, const Eigen::MatrixXd &B, const Eigen::MatrixXd &Q,
@@ -101,20 +167,21 @@ namespace kinosteer::analysis
             const std::pair<const Eigen::MatrixXd *, const char *> all[] = {{&A, "A"}, {&B, "B"}, {&Q, "Q"}, {&R, "R"}};
             for (const auto &[M, name] : all)
                 if (!M->allFinite())
-                    throw CareError(CareFailure::NonFinite, std::string(name) + " has a non-finite entry");
+                    throw CareError(CareFailure::NonFinite,
+                                    std::string(name) + " has a non-finite entry: " + firstNonFinite(*M, name));
             if (relativeAsymmetry(Q) > kSymmetryTolerance)
                 throw CareError(CareFailure::QNotSymmetric, "Q must be symmetric (Q = " + matrixToString(Q) + ")");
             if (relativeAsymmetry(R) > kSymmetryTolerance)
                 throw CareError(CareFailure::RNotSymmetric, "R must be symmetric (R = " + matrixToString(R) + ")");
 
-            const Eigen::MatrixXd Rs = 0.5 * (R + R.transpose());
+            const Eigen::MatrixXd Rs = symmetrized(R);
             const double rmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Rs, Eigen::EigenvaluesOnly).eigenvalues()(0);
             // Strictly positive, and not so small relative to ‖R‖ that R⁻¹ is rounding noise.
             if (!(rmin > std::numeric_limits<double>::epsilon() * Rs.lpNorm<Eigen::Infinity>() * m))
                 throw CareError(CareFailure::RNotPositiveDefinite,
                                 "R must be positive definite (smallest eigenvalue " + std::to_string(rmin) +
                                     ", R = " + matrixToString(R) + ")");
-            const Eigen::MatrixXd Qs = 0.5 * (Q + Q.transpose());
+            const Eigen::MatrixXd Qs = symmetrized(Q);
             const double qmin = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Qs, Eigen::EigenvaluesOnly).eigenvalues()(0);
             if (qmin < -1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, Qs.lpNorm<Eigen::Infinity>()) * n)
                 throw CareError(CareFailure::QNotPositiveSemidefinite,
@@ -240,27 +307,47 @@ namespace kinosteer::analysis
     {
         validate(A, B, Q, R);
         const Eigen::Index n = A.rows();
-        const Eigen::MatrixXd Qs = 0.5 * (Q + Q.transpose());
-        const Eigen::MatrixXd Rs = 0.5 * (R + R.transpose());
+        const Eigen::MatrixXd Qs = symmetrized(Q);
+        const Eigen::MatrixXd Rs = symmetrized(R);
         const Eigen::LLT<Eigen::MatrixXd> rllt(Rs);
         Eigen::MatrixXd G = B * rllt.solve(B.transpose());  // G = BR⁻¹Bᵀ
-        G = (0.5 * (G + G.transpose())).eval();
+        G = symmetrized(G);
 
         CareSolution sol;
         // Symplectic scaling P = ρP̂: AᵀP̂ + P̂A − P̂(ρG)P̂ + Q/ρ = 0. ρ = √(‖Q‖/‖G‖) gives the
         // Hamiltonian's off-diagonal blocks equal norms, so a large Q/R ratio does not leave
         // the sign iteration on a badly balanced matrix (it stalls above its tolerance there).
-        const double gn = G.norm(), qn = Qs.norm();
+        // stableNorm: the plain Frobenius norm squares the entries (inf from about 1e154).
+        const double gn = G.stableNorm(), qn = Qs.stableNorm();
         const double rho = gn > 0.0 && qn > 0.0 ? std::sqrt(qn / gn) : 1.0;
         Eigen::MatrixXd H(2 * n, 2 * n);
         H << A, -(rho * G), -(Qs / rho), -A.transpose();
-        const Eigen::MatrixXd W = matrixSign(H, options.maxSignIterations, sol.signIterations);
+        if (!G.allFinite() || !H.allFinite() || !std::isfinite(rho))
+        {
+            // Finite inputs whose equation does not fit in double precision.
+            const std::string g = firstNonFinite(G, "BR⁻¹Bᵀ");
+            throw CareError(CareFailure::NonFinite,
+                            "the Riccati equation overflows double precision: " +
+                                (g.empty() ? "its Hamiltonian (‖BR⁻¹Bᵀ‖·‖Q‖ beyond the largest double)"
+                                           : g + " (B " + largestEntry(B, "") + ", R " + largestEntry(R, "") + ")") +
+                                "; largest entries " + largestEntry(A, "A") + ", " + largestEntry(B, "B") + ", " +
+                                largestEntry(Q, "Q") + ", " + largestEntry(R, "R") + ": rescale the states or inputs");
+        }
+        Eigen::MatrixXd W;
+        try
+        {
+            W = matrixSign(H, options.maxSignIterations, sol.signIterations);
+        }
+        catch (const CareError &e)
+        {
+            throw CareError(e.failure(), e.what() + scaleHint(A, B, Q, R, gn, qn));
+        }
         // (W + I)[I; P] = 0  ⇒  [W₁₂; W₂₂ + I] P = −[W₁₁ + I; W₂₁].
         Eigen::MatrixXd M(2 * n, n), N(2 * n, n);
         M << W.topRightCorner(n, n), W.bottomRightCorner(n, n) + Eigen::MatrixXd::Identity(n, n);
         N << W.topLeftCorner(n, n) + Eigen::MatrixXd::Identity(n, n), W.bottomLeftCorner(n, n);
         Eigen::MatrixXd P = rho * M.colPivHouseholderQr().solve(-N);
-        P = (0.5 * (P + P.transpose())).eval();
+        P = symmetrized(P);
 
         const ExtendedResidual residualOf(A, B, Qs, Rs);
         double best = 0.0;
@@ -290,17 +377,20 @@ namespace kinosteer::analysis
             if (!progress)
                 break;
         }
-        P = (0.5 * (P + P.transpose())).eval();
+        P = symmetrized(P);
 
         // The closed loop as a user forms it, A − BK with the returned K = R⁻¹BᵀP.
         const Eigen::MatrixXd K = rllt.solve(B.transpose() * P);
         const Eigen::VectorXcd closed = Eigen::EigenSolver<Eigen::MatrixXd>(A - B * K, false).eigenvalues();
         for (Eigen::Index i = 0; i < closed.size(); ++i)
             if (!(closed(i).real() < 0.0))
+            {
+                char eig[64];
+                std::snprintf(eig, sizeof eig, "%.6g%+.6gi", closed(i).real(), closed(i).imag());
                 throw CareError(CareFailure::NoConvergence,
                                 "the computed Riccati solution is not stabilizing (closed-loop eigenvalue " +
-                                    std::to_string(closed(i).real()) + (closed(i).imag() >= 0 ? "+" : "") +
-                                    std::to_string(closed(i).imag()) + "i)");
+                                    std::string(eig) + ")" + scaleHint(A, B, Q, R, gn, qn));
+            }
         sol.P = P;
         sol.K = K;
         residualOf(P, &sol.residual);

@@ -209,6 +209,18 @@ TEST(AnalyzeCli, LqrBeyondDoublePrecisionIsAnErrorNotAnAnswer)
     ASSERT_EQ(ok.code, 0) << ok.out;
 }
 
+TEST(AnalyzeCli, LqrHugeQEntryIsNamedNotCalledNonFiniteB)
+{
+    // Q(1, 1) = 1e308 is finite: the command used to say "B has a non-finite entry" (the
+    // symmetrised Q overflowed). It must name Q's entry and the precision limit instead.
+    const Result r = run("lqr --A '0 1; 0 0' --B '0; 1' --Q '1e308 0; 0 1' --R 1");
+    EXPECT_EQ(r.code, 1) << r.out;
+    EXPECT_FALSE(contains(r.out, "B has")) << r.out;
+    EXPECT_TRUE(contains(r.out, "|Q(1, 1)| = 1e+308")) << r.out;
+    EXPECT_TRUE(contains(r.out, "beyond double precision, rescale the states or inputs")) << r.out;
+    EXPECT_FALSE(contains(r.out, "P (stabilizing")) << r.out;
+}
+
 TEST(AnalyzeCli, SteeringOutsideDoublePrecisionIsAnError)
 {
     // A radius of 1e-300 beside a 3.6 m move, or a goal 1e308 m away, cannot be served in

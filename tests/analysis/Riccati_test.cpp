@@ -323,10 +323,49 @@ TEST(Riccati, FailuresNameTheirCause)
     Eigen::MatrixXd An = A;
     An(0, 0) = std::numeric_limits<double>::infinity();
     EXPECT_EQ(failureOf(An, B, I2, m1(1.0), &msg), CareFailure::NonFinite);
-    EXPECT_NE(msg.find("A has a non-finite entry"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("A has a non-finite entry: A(1, 1) = inf"), std::string::npos) << msg;
+    Eigen::MatrixXd Qn = I2;
+    Qn(1, 0) = std::nan("");
+    EXPECT_EQ(failureOf(A, B, Qn, m1(1.0), &msg), CareFailure::NonFinite);
+    EXPECT_NE(msg.find("Q has a non-finite entry: Q(2, 1) = nan"), std::string::npos) << msg;
 
     // CareError is an std::invalid_argument.
     EXPECT_THROW(solveCare(A, B, I2, m1(0.0)), std::invalid_argument);
+}
+
+TEST(Riccati, HugeFiniteEntriesAreNamedNotCalledNonFiniteB)
+{
+    // Q(1, 1) = 1e308 is finite. Its symmetrisation (Q + Qᵀ)/2 used to overflow to inf, and
+    // the detectability check (the dual Kalman test, whose "B" is Q) then said "B has a
+    // non-finite entry". Now the solver runs and fails for what it is: the problem is beyond
+    // double precision, and the message names the matrix and entry that make it so.
+    Eigen::MatrixXd A(2, 2), B(2, 1), Q = Eigen::MatrixXd::Identity(2, 2);
+    A << 0, 1, 0, 0;
+    B << 0, 1;
+    for (double q : {1e308, 1e200})
+    {
+        Q(0, 0) = q;
+        std::string msg;
+        const CareFailure f = failureOf(A, B, Q, m1(1.0), &msg);
+        EXPECT_NE(f, CareFailure::NonFinite) << msg;
+        EXPECT_EQ(msg.find("B has"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("beyond double precision"), std::string::npos) << msg;
+        EXPECT_NE(msg.find("|Q(1, 1)| = " + std::string(q == 1e308 ? "1e+308" : "1e+200")), std::string::npos)
+            << msg;
+    }
+    // The same on the R side: R = 1e-300 names R(1, 1).
+    std::string msg;
+    failureOf(A, B, Eigen::MatrixXd::Identity(2, 2), m1(1e-300), &msg);
+    EXPECT_NE(msg.find("|R(1, 1)| = 1e-300"), std::string::npos) << msg;
+    // A symmetric Q with entries near the largest double is still recognised as symmetric.
+    Eigen::MatrixXd Qbig(2, 2);
+    Qbig << 1.7e308, -1.7e308, -1.7e308, 1.7e308;
+    failureOf(A, B, Qbig, m1(1.0), &msg);
+    EXPECT_EQ(msg.find("must be symmetric"), std::string::npos) << msg;
+    // Within reach: Q(1, 1) = 1e40 solves (P(1, 1) = √2·1e30).
+    Q(0, 0) = 1e40;
+    const CareSolution s = solveCare(A, B, Q, m1(1.0));
+    EXPECT_NEAR(s.P(0, 0) / 1.4142135623730951e30, 1.0, 1e-9);
 }
 
 TEST(Riccati, StableUndetectablePlantIsFine)
