@@ -70,7 +70,12 @@ namespace kinosteer::harness
                 sa.sa_handler = onInterrupt;
                 sigemptyset(&sa.sa_mask);
                 for (std::size_t i = 0; i < std::size(kInterruptSignals); ++i)
-                    sigaction(kInterruptSignals[i], &sa, &old_[i]);
+                {
+                    sigaction(kInterruptSignals[i], nullptr, &old_[i]);
+                    // A signal the caller ignores stays ignored (SIGHUP under nohup).
+                    if (old_[i].sa_handler != SIG_IGN)
+                        sigaction(kInterruptSignals[i], &sa, nullptr);
+                }
             }
             ~InterruptGuard()
             {
@@ -95,7 +100,11 @@ namespace kinosteer::harness
         {
             setpgid(0, 0);
             for (int sig : kInterruptSignals)
-                signal(sig, SIG_DFL);
+            {
+                struct sigaction now;
+                if (sigaction(sig, nullptr, &now) == 0 && now.sa_handler != SIG_IGN)
+                    signal(sig, SIG_DFL);
+            }
             gChildFd = fd;
             if (limits.addressSpaceMB > 0)
             {

@@ -8,7 +8,8 @@
 /// CPU time come from wait4. An address-space limit (RLIMIT_AS) is an option, off unless
 /// asked for. Each child is in its own process group; SIGINT or SIGTERM to the parent while
 /// children run kills every child, reaps it and throws Interrupted. It knows nothing of what
-/// the tasks do. SIGHUP is handled as SIGINT and SIGTERM are. A task may end its child early
+/// the tasks do. SIGHUP is handled as SIGINT and SIGTERM are; a signal ignored when the pool
+/// starts (SIGHUP under nohup) stays ignored, in the parent and in the children. A task may end its child early
 /// with a result of its own making (finishChildEarly), e.g. from a watchdog thread.
 
 #include <cstddef>

@@ -285,6 +285,38 @@ TEST(ProcessPool, SigintKillsEveryChildAndThrowsInterrupted) { expectInterrupted
 TEST(ProcessPool, SigtermKillsEveryChildAndThrowsInterrupted) { expectInterruptedBy(SIGTERM, "SIGTERM"); }
 TEST(ProcessPool, SighupKillsEveryChildAndThrowsInterrupted) { expectInterruptedBy(SIGHUP, "SIGHUP"); }
 
+TEST(ProcessPool, AnIgnoredSignalStaysIgnored)
+{
+    // Under nohup SIGHUP is ignored: a hangup while children run neither interrupts the pool
+    // nor ends a child, and it is still ignored afterwards.
+    struct sigaction ignore, before;
+    std::memset(&ignore, 0, sizeof ignore);
+    ignore.sa_handler = SIG_IGN;
+    sigemptyset(&ignore.sa_mask);
+    ASSERT_EQ(sigaction(SIGHUP, &ignore, &before), 0);
+    ProcessLimits limits;
+    limits.jobs = 2;
+    std::thread hangup([] {
+        std::this_thread::sleep_for(std::chrono::milliseconds(200));
+        kill(getpid(), SIGHUP);
+    });
+    std::map<std::size_t, ChildOutcome> out;
+    EXPECT_NO_THROW(out = runAll(2, limits, [](std::size_t) -> std::string {
+                        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+                        kill(getpid(), SIGHUP);  // the child's own hangup: ignored too
+                        std::this_thread::sleep_for(std::chrono::milliseconds(400));
+                        return "done";
+                    }));
+    hangup.join();
+    ASSERT_EQ(out.size(), 2u);
+    for (const auto &[i, o] : out)
+        EXPECT_EQ(o.bytes, "done") << i << ": " << o.describe();
+    struct sigaction now;
+    sigaction(SIGHUP, nullptr, &now);
+    EXPECT_EQ(now.sa_handler, SIG_IGN);
+    sigaction(SIGHUP, &before, nullptr);
+}
+
 TEST(ProcessPool, AChildCanFinishEarlyWithItsOwnResultFromAnotherThread)
 {
     // Task 0: a watchdog thread sends "early" while the task itself never returns; task 1
