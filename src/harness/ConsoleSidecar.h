@@ -14,10 +14,12 @@
 /// they came; level is debug, info, warning or error; in the message a backslash, a tab, a
 /// carriage return and a newline are written as \\ \\t \\r \\n. A run's last line with level
 /// `dropped` gives the number of its messages not kept (past its first 64 KiB). Lines
-/// starting with '#' are comments.
+/// starting with '#' after the header are comments. readConsole() reads it back strictly:
+/// consoleText(readConsole(text)) is text for every file consoleText() writes.
 
 #include <cstddef>
 #include <cstdint>
+#include <istream>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -83,6 +85,21 @@ namespace kinosteer::harness
     /// "out/tiny.shard1of2.log" → "out/tiny.shard1of2.console" (a path not ending in .log
     /// gets ".console" appended).
     std::string consolePathFor(const std::string &logPath);
+
+    /// Reads a console sidecar (consoleText()'s format) from @p in; @p name names it in
+    /// messages. Each run is its consecutive lines of one planner and run. With @p lines, the
+    /// line number of each run's first line goes there (one per run, for callers' messages).
+    /// @throws LogFormatError "NAME:LINE: expected …, got '…'" for a missing or other first
+    /// line, a line without 4 tab-separated fields, an empty planner, a run that is not a whole
+    /// number (digits, no leading zero), an unknown level, an invalid escape, a `dropped` count
+    /// that is not a whole number of at least 1, a line of a run after its `dropped` line, a
+    /// run that comes again after other runs, or a file not ending in a newline.
+    std::vector<RunConsole> readConsole(std::istream &in, const std::string &name,
+                                        std::vector<std::size_t> *lines = nullptr);
+
+    /// Reads the console sidecar @p path (readConsole()).
+    /// @throws LogFormatError naming @p path when it cannot be opened or read.
+    std::vector<RunConsole> readConsoleFile(const std::string &path, std::vector<std::size_t> *lines = nullptr);
 
     /// Writes consoleText(@p runs) to @p path atomically.
     /// @throws std::runtime_error naming the path.

@@ -9,6 +9,9 @@
 #include <cstdio>
 #include <map>
 #include <set>
+#include <tuple>
+
+#include <ompl/util/Console.h>
 
 #include "detail/Parse.h"
 #include "harness/ResultCollector.h"
@@ -113,6 +116,104 @@ namespace kinosteer::harness
         }
 
         std::string shardText(unsigned int k, unsigned int n) { return std::to_string(k) + "/" + std::to_string(n); }
+
+        /// A run's `ompl warnings INTEGER` or `ompl errors INTEGER`; false when it has none.
+        bool messageCount(const std::map<std::string, std::string> &run, const char *key, std::uint64_t &count)
+        {
+            const auto it = run.find(key);
+            return it != run.end() && kinosteer::parseInteger(it->second, count);
+        }
+
+        /// The console runs of all shards (checked against their logs) in the unsharded order.
+        /// @p owner[v][r] is the shard holding run r of planner v and the run's place there.
+        std::vector<RunConsole> mergeConsoles(const std::vector<const ShardInput *> &byIndex,
+                                              const std::vector<std::vector<std::pair<unsigned int, std::size_t>>> &owner,
+                                              unsigned int n)
+        {
+            const Experiment &e0 = byIndex.front()->experiment;
+            const unsigned int runCount = e0.runCount;
+            std::map<std::string, std::size_t> plannerIndex;
+            std::string plannerList;
+            for (std::size_t v = 0; v < e0.planners.size(); ++v)
+            {
+                plannerIndex.emplace(e0.planners[v].name, v);
+                plannerList += (plannerList.empty() ? "" : ", ") + e0.planners[v].name;
+            }
+            // merged[v][r]: the console run of run r of planner v, if any.
+            std::vector<std::vector<const RunConsole *>> merged(e0.planners.size(),
+                                                                std::vector<const RunConsole *>(runCount, nullptr));
+            for (unsigned int k = 0; k < n; ++k)
+            {
+                const ShardInput &s = *byIndex[k];
+                const std::string file = s.consoleFile.empty() ? consolePathFor(s.log) : s.consoleFile;
+                std::size_t lastV = 0;
+                unsigned int lastRun = 0;
+                for (std::size_t i = 0; i < s.console.size(); ++i)
+                {
+                    const RunConsole &c = s.console[i];
+                    const std::string at =
+                        file + ":" + (i < s.consoleLines.size() ? std::to_string(s.consoleLines[i]) : "run " + std::to_string(i + 1));
+                    const std::string what = "planner " + c.planner + " run " + std::to_string(c.run);
+                    const auto found = plannerIndex.find(c.planner);
+                    if (found == plannerIndex.end())
+                        throw MergeError(at + ": planner " + c.planner + " is not in the shard's log " + s.log +
+                                         " (its planners: " + plannerList + ")");
+                    const std::size_t v = found->second;
+                    if (c.run >= runCount)
+                        throw MergeError(at + ": " + what + " is not a run of the experiment (" + s.log + ": " +
+                                         std::to_string(runCount) + " runs per planner, 0 to " +
+                                         std::to_string(runCount - 1) + ")");
+                    if (owner[v][c.run].first != k)
+                        throw MergeError(at + ": " + what + " is not a run of shard " + shardText(k, n) + " (" + s.log +
+                                         "); shard " + shardText(owner[v][c.run].first, n) + " holds it");
+                    if (i > 0 && (v < lastV || (v == lastV && c.run <= lastRun)))
+                        throw MergeError(at + ": " + what + " comes after planner " + e0.planners[lastV].name + " run " +
+                                         std::to_string(lastRun) + ", expected the log's planner order, then run order");
+                    lastV = v;
+                    lastRun = c.run;
+                    // Its messages are those the log counts (all of them unless some were dropped).
+                    const auto &props = s.experiment.planners[v].runs[owner[v][c.run].second];
+                    const std::tuple<const char *, int, const char *> counted[] = {
+                        {"ompl warnings INTEGER", ompl::msg::LOG_WARN, "warning"},
+                        {"ompl errors INTEGER", ompl::msg::LOG_ERROR, "error"}};
+                    for (const auto &[key, level, name] : counted)
+                    {
+                        std::uint64_t logged = 0, kept = 0;
+                        if (!messageCount(props, key, logged))
+                            continue;
+                        for (const ConsoleMessage &m : c.messages)
+                            kept += m.level == level ? 1 : 0;
+                        if (c.dropped == 0 ? kept != logged : kept > logged)
+                            throw MergeError(at + ": " + what + " has " + std::to_string(kept) + " " + name +
+                                             " messages" + (c.dropped ? " kept" : "") + ", but its '" + key + "' in " +
+                                             s.log + " is " + std::to_string(logged));
+                    }
+                    merged[v][c.run] = &c;
+                }
+            }
+            std::vector<RunConsole> out;
+            for (std::size_t v = 0; v < merged.size(); ++v)
+                for (unsigned int r = 0; r < runCount; ++r)
+                {
+                    if (merged[v][r])
+                    {
+                        out.push_back(*merged[v][r]);
+                        continue;
+                    }
+                    // A run without console lines has no warnings or errors.
+                    const ShardInput &s = *byIndex[owner[v][r].first];
+                    const auto &props = s.experiment.planners[v].runs[owner[v][r].second];
+                    for (const char *key : {"ompl warnings INTEGER", "ompl errors INTEGER"})
+                    {
+                        std::uint64_t logged = 0;
+                        if (messageCount(props, key, logged) && logged > 0)
+                            throw MergeError(s.log + ": planner " + e0.planners[v].name + " run " + std::to_string(r) +
+                                             " has '" + key + "' " + std::to_string(logged) + " but no line in " +
+                                             (s.consoleFile.empty() ? consolePathFor(s.log) : s.consoleFile));
+                    }
+                }
+            return out;
+        }
     }  // namespace
 
     ShardId shardOf(const Experiment &e, const std::string &log)
@@ -284,6 +385,8 @@ namespace kinosteer::harness
                 }
             }
         }
+
+        out.console = mergeConsoles(byIndex, owner, n);
 
         // The sidecar: shard 0's world, every shard's warnings once, each planner's best path.
         out.sidecar.drawing = first.sidecar.drawing;

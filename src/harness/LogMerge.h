@@ -18,13 +18,17 @@
 /// planner's parameters are those of the shard holding its first completed run, as an
 /// unsharded run records them. The sidecar's world is shard 0's, its warnings those of every
 /// shard without repeats (in shard order), each planner's best path the shortest solved one
-/// of all shards (the earlier run on a tie), in planner order.
+/// of all shards (the earlier run on a tie), in planner order. The console sidecar
+/// (ConsoleSidecar.h) holds every shard's runs in the unsharded order: planners in log order,
+/// then runs in run order (the `run` of a console line is the run's index in the experiment,
+/// as in the unsharded file), so its text is the unsharded run's.
 
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "harness/BenchmarkLog.h"
+#include "harness/ConsoleSidecar.h"
 #include "harness/Report.h"
 
 namespace kinosteer::harness
@@ -37,19 +41,24 @@ namespace kinosteer::harness
         using std::runtime_error::runtime_error;
     };
 
-    /// One shard as read: its log file name (for messages), experiment and sidecar.
+    /// One shard as read: its log file name (for messages), experiment, drawing sidecar and
+    /// console sidecar.
     struct ShardInput
     {
-        std::string log;
-        Experiment experiment;
-        DrawingSidecar sidecar;
+        std::string log;             ///< the shard's log file (names it in messages)
+        Experiment experiment;       ///< its log as read
+        DrawingSidecar sidecar;      ///< its drawing sidecar
+        std::vector<RunConsole> console;        ///< its console sidecar's runs (readConsole())
+        std::vector<std::size_t> consoleLines;  ///< the line of each console run (for messages; may be empty)
+        std::string consoleFile;     ///< the console sidecar's name in messages (consolePathFor(log) when empty)
     };
 
-    /// The merged experiment and its drawing sidecar.
+    /// The merged experiment, its drawing sidecar and its console sidecar.
     struct MergedShards
     {
-        Experiment experiment;
-        DrawingSidecar sidecar;
+        Experiment experiment;            ///< the merged log
+        DrawingSidecar sidecar;           ///< the merged drawing sidecar
+        std::vector<RunConsole> console;  ///< every shard's console runs in the unsharded order
     };
 
     /// A shard's K and N from its `shard STRING` property.
@@ -66,7 +75,13 @@ namespace kinosteer::harness
     /// @throws MergeError when the shards are not all N shards of one experiment and
     /// config: "A and B are not shards of one experiment: PROPERTY is X in A but Y in B",
     /// "shard K/N is given twice: A and B", "shards missing: K/N …", "A is not a shard
-    /// (shard 0/1)", or a shard whose runs are not those its K/N holds (count or seed).
+    /// (shard 0/1)", or a shard whose runs are not those its K/N holds (count or seed); and
+    /// for the console sidecars "CONSOLE:LINE: …" when a console run names a planner not in
+    /// the log, a run past the run count or one its shard does not hold, comes out of order
+    /// (the log's planner order, then run order), or has other numbers of warning or error
+    /// messages than the run's `ompl warnings INTEGER` / `ompl errors INTEGER` in the log
+    /// (at most those when messages were dropped); and "LOG: planner P run R has N OMPL
+    /// warnings but no line in CONSOLE" for a run with messages the console lacks.
     MergedShards mergeShards(const std::vector<ShardInput> &shards);
 
     /// The experiment property a config's identity is recorded in: `config hash STRING`,

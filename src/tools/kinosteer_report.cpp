@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "harness/BenchmarkLogReader.h"
+#include "harness/ConsoleSidecar.h"
 #include "harness/LogMerge.h"
 #include "harness/OutputFiles.h"
 #include "harness/Report.h"
@@ -29,9 +30,10 @@ namespace
         "./kinosteer-comparison for several.\n"
         "       kinosteer_report --merge SHARD.log... [--output DIR]\n"
         "Merges the logs of all N shards of one experiment (kinosteer_benchmark --shard K/N, any\n"
-        "order) into DIR/<name>.log, DIR/<name>.paths, DIR/report.html and DIR/summary.json: what\n"
-        "the unsharded run writes, apart from timings. Shards of different experiments or configs,\n"
-        "repeated or missing shards are refused. DIR defaults to the first log's directory.\n";
+        "order) into DIR/<name>.log, DIR/<name>.paths, DIR/<name>.console, DIR/report.html and\n"
+        "DIR/summary.json: what the unsharded run writes, apart from timings. Every shard's\n"
+        "STEM.paths and STEM.console must be beside its log. Shards of different experiments or\n"
+        "configs, repeated or missing shards are refused. DIR defaults to the first log's directory.\n";
 
     [[noreturn]] void usage(const std::string &msg)
     {
@@ -59,7 +61,16 @@ namespace
                 if (!in.hasDrawing)
                     throw MergeError(log + ": no drawing sidecar " + drawingPathFor(log) +
                                      " beside it (the merge needs every shard's)");
-                shards.push_back({log, std::move(in.experiment), std::move(in.sidecar)});
+                // Each run's OMPL messages: a shard without its console sidecar is refused, as the
+                // merged one would silently lack that shard's messages.
+                const std::string console = consolePathFor(log);
+                std::error_code ec;
+                if (!std::filesystem::exists(console, ec))
+                    throw MergeError(log + ": no console sidecar " + console +
+                                     " beside it (the merge needs every shard's; kinosteer_benchmark writes it with the log)");
+                ShardInput shard{log, std::move(in.experiment), std::move(in.sidecar), {}, {}, console};
+                shard.console = readConsoleFile(console, &shard.consoleLines);
+                shards.push_back(std::move(shard));
             }
             const MergedShards merged = mergeShards(shards);
             if (output.empty())
@@ -99,6 +110,7 @@ namespace
                     OutputSet out;
                     out.add(log, logText.str());
                     out.add(drawingPathFor(log), drawingText.str());
+                    out.add(consolePathFor(log), consoleText(merged.console));
                     report = addReportFiles(out, output, files);
                     out.commit();
                 }
@@ -110,7 +122,7 @@ namespace
             }
             std::cout << "merged:  " << logs.size() << " shards, " << merged.experiment.planners.size()
                       << " planners × " << merged.experiment.runCount << " runs\nlog:     " << log
-                      << "\ndrawing: " << drawingPathFor(log) << "\nreport:  " << report << "\nsummary: " << output
+                      << "\ndrawing: " << drawingPathFor(log) << "\nconsole: " << consolePathFor(log) << "\nreport:  " << report << "\nsummary: " << output
                       << "/summary.json\n";
             return 0;
         }

@@ -3,9 +3,13 @@
 // cuts it (run i of (planner, run) order in shard i % N) merges back into the experiment,
 // byte for byte in the log apart from the timings, from shards given in any order; the
 // sidecar keeps each planner's shortest path and every warning once; shards of other
-// experiments or configs, repeated, missing or inconsistent shards are refused by name.
+// experiments or configs, repeated, missing or inconsistent shards are refused by name; the
+// console sidecar merges into the unsharded one byte for byte, and console runs that are not
+// their shard's (planner, run, order, message counts) are refused with CONSOLE:LINE.
 
 #include <gtest/gtest.h>
+
+#include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <sstream>
@@ -13,6 +17,7 @@
 
 #include "harness/BenchmarkLog.h"
 #include "harness/BenchmarkLogReader.h"
+#include "harness/ConsoleSidecar.h"
 #include "harness/LogMerge.h"
 #include "harness/ResultCollector.h"
 
@@ -22,6 +27,36 @@ namespace
 {
     const unsigned int kRuns = 5;
     const char *const kPlanners[] = {"geometric_RRT[analytical]", "control_KPIECE1[sampled]", "control_SST[sampled]"};
+
+    /// The console sidecar of the unsharded experiment, as ResultCollector builds it: planners
+    /// in log order, runs in run order, only runs with messages or dropped ones. Run r of
+    /// planner v has (v + r) % 3 warnings, an error when r == 2, an info when r is even;
+    /// planner 2's run 3 dropped all of its 4 messages, planner 0's run 4 dropped 2.
+    std::vector<RunConsole> wholeConsole()
+    {
+        std::vector<RunConsole> out;
+        for (std::size_t v = 0; v < 3; ++v)
+            for (unsigned int r = 0; r < kRuns; ++r)
+            {
+                RunConsole c{kPlanners[v], r, {}, 0};
+                if (v == 2 && r == 3)
+                    c.dropped = 4;
+                else
+                {
+                    if (r % 2 == 0)
+                        c.messages.push_back({ompl::msg::LOG_INFO, std::string(kPlanners[v]) + ": run " + std::to_string(r) + "\tstarts"});
+                    for (std::size_t w = 0; w < (v + r) % 3; ++w)
+                        c.messages.push_back({ompl::msg::LOG_WARN, "warning " + std::to_string(w) + "\n of run " + std::to_string(r)});
+                    if (r == 2)
+                        c.messages.push_back({ompl::msg::LOG_ERROR, "error \\ " + std::to_string(v)});
+                    if (v == 0 && r == 4)
+                        c.dropped = 2;
+                }
+                if (!c.messages.empty() || c.dropped > 0)
+                    out.push_back(c);
+            }
+        return out;
+    }
 
     /// An unsharded experiment: 3 planners × 5 runs with their seeds, progress and a crash.
     Experiment whole()
@@ -59,6 +94,9 @@ namespace
                 run["crashed BOOLEAN"] = crashed ? "1" : "0";
                 run["solved BOOLEAN"] = crashed ? "0" : "1";
                 run["path length REAL"] = std::to_string(10 + v * 10 + r);
+                // The OMPL messages counted (wholeConsole(): planner 2's run 3 had 1 warning, dropped).
+                run["ompl warnings INTEGER"] = std::to_string((v + r) % 3);
+                run["ompl errors INTEGER"] = r == 2 ? "1" : "0";
                 p.runs.push_back(run);
                 if (v != 2)
                     p.progress.push_back({{std::to_string(r), std::to_string(v)}});
@@ -108,6 +146,18 @@ namespace
             if (best.solved)
                 s.sidecar.paths.push_back(best);
         }
+        // The console sidecar: the shard's runs of the unsharded one, read back from its text.
+        std::vector<RunConsole> console;
+        for (const RunConsole &c : wholeConsole())
+        {
+            std::size_t v = 0;
+            while (kPlanners[v] != c.planner)
+                ++v;
+            if ((v * e.runCount + c.run) % n == k)
+                console.push_back(c);
+        }
+        std::istringstream consoleIn(consoleText(console));
+        s.console = readConsole(consoleIn, consolePathFor(s.log), &s.consoleLines);
         // As written and read back: a planner without runs in the shard loses its progress
         // property names (the log has no progress block for it).
         std::ostringstream out;
@@ -196,7 +246,70 @@ TEST(LogMerge, ShardsInAnyOrderMergeIntoTheUnshardedLogApartFromTimings)
         EXPECT_EQ(m.sidecar.warnings[1], "from shard 0");
         EXPECT_EQ(m.sidecar.warnings[n], "from shard " + std::to_string(n - 1));
         EXPECT_EQ(m.sidecar.drawing.bounds[3], 4.0);
+
+        // The console sidecar: the unsharded one, byte for byte.
+        EXPECT_EQ(consoleText(m.console), consoleText(wholeConsole())) << n << " shards";
     }
+}
+
+TEST(LogMerge, ConsoleRunsThatAreNotTheirShardsAreRefusedWithTheirLine)
+{
+    const Experiment e = whole();
+    // Shard 0 of 2 holds runs 0, 2, 4 of planner 0 and runs 1, 3 of planner 1 (run i of
+    // (planner, run) order in shard i % 2); its console's runs: planner 0 runs 0, 2, 4 at
+    // lines 2, 3, 7, planner 1 runs 1, 3 at lines 10, 12, planner 2 runs 0, 2, 4 at 13, 16, 19.
+    const std::vector<ShardInput> in = shards(e, 2);
+    ASSERT_EQ(in[0].consoleLines, (std::vector<std::size_t>{2, 3, 7, 10, 12, 13, 16, 19}));
+    auto with = [&](auto change) {
+        std::vector<ShardInput> x = in;
+        change(x[0]);
+        return refusal(x);
+    };
+    const std::string file = "out/merge.shard0of2.console:";
+    EXPECT_EQ(with([](ShardInput &s) { s.console[1].planner = "geometric_PRM[analytical]"; }),
+              file + "3: planner geometric_PRM[analytical] is not in the shard's log out/merge.shard0of2.log (its planners: "
+                     "geometric_RRT[analytical], control_KPIECE1[sampled], control_SST[sampled])");
+    EXPECT_EQ(with([](ShardInput &s) { s.console.back().run = 5; }),
+              file + "19: planner control_SST[sampled] run 5 is not a run of the experiment (out/merge.shard0of2.log: 5 runs "
+                     "per planner, 0 to 4)");
+    EXPECT_EQ(with([](ShardInput &s) { s.console[1].run = 1; }),
+              file + "3: planner geometric_RRT[analytical] run 1 is not a run of shard 0/2 (out/merge.shard0of2.log); shard "
+                     "1/2 holds it");
+    EXPECT_EQ(with([](ShardInput &s) { std::swap(s.console[3], s.console[4]); }),
+              file + "12: planner control_KPIECE1[sampled] run 1 comes after planner control_KPIECE1[sampled] run 3, "
+                     "expected the log's planner order, then run order");
+    EXPECT_EQ(with([](ShardInput &s) { s.console.insert(s.console.begin() + 1, s.console[1]); }),
+              file + "7: planner geometric_RRT[analytical] run 2 comes after planner geometric_RRT[analytical] run 2, "
+                     "expected the log's planner order, then run order");
+    // The messages against the log's counts: all of them, or at most them with some dropped.
+    EXPECT_EQ(with([](ShardInput &s) { s.console[1].messages.pop_back(); }),
+              file + "3: planner geometric_RRT[analytical] run 2 has 0 error messages, but its 'ompl errors INTEGER' in "
+                     "out/merge.shard0of2.log is 1");
+    EXPECT_EQ(with([](ShardInput &s) { s.console[2].messages.push_back({ompl::msg::LOG_WARN, "more"}); }),
+              file + "7: planner geometric_RRT[analytical] run 4 has 2 warning messages kept, but its 'ompl warnings "
+                     "INTEGER' in out/merge.shard0of2.log is 1");
+    EXPECT_EQ(with([](ShardInput &s) { s.console[2].messages.erase(s.console[2].messages.begin() + 1); }), "");
+    EXPECT_EQ(with([](ShardInput &s) { s.console.erase(s.console.begin() + 3); }),
+              "out/merge.shard0of2.log: planner control_KPIECE1[sampled] run 1 has 'ompl warnings INTEGER' 2 but no line "
+              "in out/merge.shard0of2.console");
+    // Without line numbers (a caller that has none), the run's place in the console.
+    EXPECT_EQ(with([](ShardInput &s) {
+                  s.consoleLines.clear();
+                  s.consoleFile = "c.console";
+                  s.console[0].planner = "x";
+              }),
+              "c.console:run 1: planner x is not in the shard's log out/merge.shard0of2.log (its planners: "
+              "geometric_RRT[analytical], control_KPIECE1[sampled], control_SST[sampled])");
+    // A shard whose runs have no messages and whose log counts none merges with an empty console.
+    std::vector<ShardInput> quiet = in;
+    for (auto &s : quiet)
+    {
+        s.console.clear();
+        for (auto &p : s.experiment.planners)
+            for (auto &run : p.runs)
+                run["ompl warnings INTEGER"] = run["ompl errors INTEGER"] = "0";
+    }
+    EXPECT_EQ(consoleText(mergeShards(quiet).console), "# kinosteer console 1: planner\trun\tlevel\tmessage\n");
 }
 
 TEST(LogMerge, RepeatedMissingAndUnshardedLogsAreRefused)
@@ -211,7 +324,7 @@ TEST(LogMerge, RepeatedMissingAndUnshardedLogsAreRefused)
     EXPECT_EQ(refusal(three), "shards missing: 3/4 (given 3 of 4)");
     std::vector<ShardInput> two = {in[3], in[1]};
     EXPECT_EQ(refusal(two), "shards missing: 0/4 2/4 (given 2 of 4)");
-    ShardInput whole1{"out/merge.log", e, {}};
+    ShardInput whole1{"out/merge.log", e, {}, {}, {}, {}};
     EXPECT_EQ(refusal({whole1}), "out/merge.log is not a shard (shard 0/1): there is nothing to merge");
     EXPECT_EQ(refusal({}), "no shard logs to merge");
     std::vector<ShardInput> mixed = {in[0], shard(e, 1, 3)};
