@@ -10,6 +10,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "detail/Parse.h"
@@ -194,10 +195,27 @@ namespace kinosteer::harness
                 if (!item.empty())
                     extra.push_back(item);
             const collision::ResourceResolver resolver = planar.resolver(extra);
+            // A geometry error names the config line of the key it came from (the first of
+            // @p keys the config has); a missing file also says where files are looked for.
+            auto geometryError = [&](std::initializer_list<const char *> keys, const std::exception &e,
+                                     bool missing) {
+                std::string what = e.what();
+                if (missing)
+                    what += " (files are looked for in the config's folder, then --resource-path, then "
+                            "KINOSTEER_RESOURCE_PATH)";
+                for (const char *k : keys)
+                    if (cfg.has("problem", k))
+                        return ConfigError(whereOf(cfg, "problem", k) + ": " + k + ": " + what);
+                return ConfigError(cfg.path() + ": " + what);
+            };
             collision::World world;
             try
             {
                 world = collision::loadWorld(planar, resolver);
+            }
+            catch (const collision::ResourceNotFoundError &e)
+            {
+                throw geometryError({"world", "world.primitives"}, e, true);
             }
             catch (const collision::GeometryError &e)
             {
@@ -208,10 +226,22 @@ namespace kinosteer::harness
                 if (cfg.has("problem", "world.primitives") && what.rfind(prefix, 0) == 0)
                     throw ConfigError(whereOf(cfg, "problem", "world.primitives") + ": world.primitives" +
                                       what.substr(prefix.size()));
-                throw;
+                throw geometryError({"world", "world.primitives"}, e, false);
             }
-            collision::Footprint robot = collision::loadFootprint(planar, resolver);
-            pb.checker = std::make_shared<collision::CollisionChecker>(world, robot, planar.bounds);
+            std::optional<collision::Footprint> robot;
+            try
+            {
+                robot = collision::loadFootprint(planar, resolver);
+            }
+            catch (const collision::ResourceNotFoundError &e)
+            {
+                throw geometryError({"robot.footprint", "robot"}, e, true);
+            }
+            catch (const collision::GeometryError &e)
+            {
+                throw geometryError({"robot.footprint", "robot"}, e, false);
+            }
+            pb.checker = std::make_shared<collision::CollisionChecker>(world, *robot, planar.bounds);
             pb.start = planar.start;
             pb.goal = planar.goal;
             pb.bounds.setLow(0, planar.bounds->xmin);
