@@ -54,7 +54,14 @@ if(TARGET kinosteer_benchmark)
   kinosteer_harness_case(se3_problem "start.x = -5" "start.x = -5\nstart.z = 0" 1 "case.cfg:9: start.z: SE\\(3\\) problems are not supported")
   kinosteer_harness_case(start_in_collision "start.x = -5" "start.x = 0" 1 "case.cfg:8: the start .* is in collision")
   kinosteer_harness_case(goal_out_of_bounds "goal.x = 5" "goal.x = 50" 1 "case.cfg:11: the goal .* is in collision or outside the volume")
-  kinosteer_harness_case(missing_mesh "world.primitives = box 0 -3 1 6; box 0 5 1 2" "world = no_such_world.dae" 1 "no_such_world.dae")
+  kinosteer_harness_case(missing_mesh "world.primitives = box 0 -3 1 6; box 0 5 1 2" "world = no_such_world.dae" 1
+    "case.cfg:6: world: resource 'no_such_world.dae' not found. searched .* \\(files are looked for in the config's folder, then --resource-path, then KINOSTEER_RESOURCE_PATH\\)")
+  kinosteer_harness_case(missing_robot_mesh "robot.footprint = box 1.0 0.5 0.3" "robot = no_such_robot.dae" 1
+    "case.cfg:7: robot: resource 'no_such_robot.dae' not found")
+  kinosteer_harness_case(bad_footprint_number "robot.footprint = box 1.0 0.5 0.3" "robot.footprint = box 1.0 zz 0.3" 1
+    "case.cfg:7: robot.footprint: footprint 'box 1.0 zz 0.3': 'zz' is not a number")
+  kinosteer_harness_case(bad_footprint_kind "robot.footprint = box 1.0 0.5 0.3" "robot.footprint = disc 1" 1
+    "case.cfg:7: robot.footprint: footprint 'disc 1': unknown kind 'disc' \\(expected box, polygon or mesh\\)")
   kinosteer_harness_case(negative_radius "turningradius = 1.0" "turningradius = -1" 1 "case.cfg:5: key 'turningradius' must be a finite number > 0, got -1")
   kinosteer_harness_case(dynamic_car "system = dubins" "control = dynamic_car" 1 "control = dynamic_car is an OMPL.app system Kinosteer does not support")
   kinosteer_harness_case(bad_mode "seed = 3" "seed = 3\nconnections = sampled,magic" 1 "unknown connection mode 'magic'")
