@@ -15,7 +15,7 @@ case "$seconds" in ''|*[!0-9]*) echo "usage: $0 [SECONDS_PER_TARGET]" >&2; exit 
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="${KINOSTEER_FUZZ_BUILD:-$root/build-fuzz}"
 jobs="${JOBS:-2}"
-read -r -a targets <<<"${KINOSTEER_FUZZ_TARGETS:-fuzz_config fuzz_log fuzz_sidecar fuzz_record fuzz_matrix fuzz_number fuzz_primitives}"
+read -r -a targets <<<"${KINOSTEER_FUZZ_TARGETS:-fuzz_config fuzz_log fuzz_sidecar fuzz_console fuzz_record fuzz_matrix fuzz_number fuzz_primitives}"
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang libclang-rt-14-dev)" >&2; exit 1; }
 if [ ! -f "$build/CMakeCache.txt" ]; then

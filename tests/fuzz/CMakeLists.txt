@@ -13,7 +13,7 @@ set(_src "${PROJECT_SOURCE_DIR}/src")
 add_library(kinosteer_fuzz_parsers STATIC
   ${_src}/harness/IniConfig.cpp
   ${_src}/harness/BenchmarkLog.cpp ${_src}/harness/BenchmarkLogReader.cpp
-  ${_src}/harness/Report.cpp ${_src}/harness/Svg.cpp ${_src}/harness/RunRecord.cpp
+  ${_src}/harness/Report.cpp ${_src}/harness/Svg.cpp ${_src}/harness/RunRecord.cpp ${_src}/harness/ConsoleSidecar.cpp
   ${_src}/cli/MatrixArg.cpp
   ${_src}/collision/PlanarProblem.cpp ${_src}/collision/World.cpp ${_src}/collision/Footprint.cpp
   ${_src}/collision/Geometry2.cpp ${_src}/collision/MeshImport.cpp ${_src}/collision/ResourceResolver.cpp
@@ -29,7 +29,7 @@ target_compile_definitions(kinosteer_fuzz_parsers PUBLIC EIGEN_MALLOC_ALREADY_AL
 target_link_libraries(kinosteer_fuzz_parsers PUBLIC assimp::assimp Eigen3::Eigen kinosteer::ompl_upstream)
 
 add_custom_target(kinosteer_fuzz_targets)
-foreach(_t fuzz_config fuzz_log fuzz_sidecar fuzz_record fuzz_matrix fuzz_number fuzz_primitives)
+foreach(_t fuzz_config fuzz_log fuzz_sidecar fuzz_console fuzz_record fuzz_matrix fuzz_number fuzz_primitives)
   add_executable(${_t} ${_t}.cpp)
   target_link_libraries(${_t} PRIVATE kinosteer_fuzz_parsers)
   target_compile_options(${_t} PRIVATE -fsanitize=fuzzer)
