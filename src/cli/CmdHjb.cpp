@@ -15,6 +15,9 @@ namespace kinosteer::cli
 {
     namespace
     {
+        /// The fewest grid cells per axis of [−2, 2] that give a usable value function.
+        constexpr int kMinCells = 16;
+
         int run(const std::vector<std::string> &argv, std::ostream &out)
         {
             const Args args(argv, {"system", "cost", "resolution", "start", "svg", "tolerance"}, {"json"});
@@ -25,13 +28,26 @@ namespace kinosteer::cli
             if (cost != "min_time" && cost != "lqr")
                 throw UsageError("unknown --cost '" + cost + "' (known: min_time, lqr)");
             const double h = args.number("resolution", 0.0625);
-            if (!(h > 0.0) || h > 1.0)
-                throw UsageError("--resolution must be a grid spacing in (0, 1] (got " + args.get("resolution", "") + ")");
-            // [−2, 2]² with the origin on a node: an odd node count per axis.
+            if (!(h > 0.0) || !std::isfinite(h))
+                throw UsageError("--resolution must be a grid spacing > 0 (got " + args.get("resolution", "") + ")");
+            // [−2, 2]² with the origin on a node: an odd node count per axis. 2/h is bounded
+            // before it is rounded (lround(2/1e-9) overflows an int).
+            if (2.0 / h > 1024.0)
+                throw UsageError("--resolution " + args.get("resolution", "") +
+                                 " needs more than 1025² nodes (at most 1025² allowed)");
             const int nodes = 2 * static_cast<int>(std::lround(2.0 / h)) + 1;
             if (nodes > 1025)
                 throw UsageError("--resolution " + args.get("resolution", "") + " needs " + std::to_string(nodes) +
                                  "² nodes (at most 1025² allowed)");
+            // Coarser grids are not an approximation: with 6 cells per axis (h = 0.7) cells the
+            // scheme never reaches kept their "unreached" value (max error 2e5), with 8 (h = 0.5)
+            // the feedback from (1, 0) stopped at once (0 s), with 14 (h = 0.3) the LQR value's
+            // max error was 355. From 16 cells (h <= 0.25) the errors fall with h.
+            if (nodes - 1 < kMinCells)
+                throw UsageError("--resolution " + args.get("resolution", "") + " leaves " +
+                                 std::to_string(nodes - 1) + " grid cells per axis on [-2, 2]; at least " +
+                                 std::to_string(kMinCells) + " are needed (H <= 0.25): coarser grids give no usable "
+                                 "value function or feedback");
             std::vector<double> start{1.0, 0.0};
             if (args.has("start"))
             {
@@ -115,7 +131,8 @@ namespace kinosteer::cli
             "hjb", "grid HJB value function (semi-Lagrangian) of the double integrator",
             "usage: kinosteer_analyze hjb --system double_integrator [--cost min_time|lqr] [--resolution H]\n"
             "                             [--start X,V] [--svg FILE] [--tolerance T] [--json]\n"
-            "  H: grid spacing on [-2, 2]² (default 0.0625); --start: trajectory start (default 1,0)\n",
+            "  H: grid spacing on [-2, 2]² (default 0.0625), at most 0.25 (at least 16 cells per axis) and at\n"
+            "     least 1/256 (at most 1025 nodes per axis); --start: trajectory start (default 1,0)\n",
             run);
     }  // namespace
 }  // namespace kinosteer::cli

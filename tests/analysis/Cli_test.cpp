@@ -148,6 +148,39 @@ TEST(AnalyzeCli, HjbMinimumTimeWithSvg)
     EXPECT_TRUE(contains(bad.out, "unknown --system 'unicycle'")) << bad.out;
 }
 
+TEST(AnalyzeCli, HjbRefusesGridsTooCoarseToMeanAnything)
+{
+    // --resolution 0.7 (6 cells per axis) gave max error 2e5, 0.5 (8 cells) a feedback that
+    // takes 0 s from (1, 0), 0.3 (14 cells) an LQR max error of 355: refused with the limit.
+    for (const char *h : {"0.7", "0.5", "0.3", "1", "1e300"})
+    {
+        const Result r = run(std::string("hjb --resolution ") + h);
+        EXPECT_EQ(r.code, 2) << h << ": " << r.out;
+        EXPECT_TRUE(contains(r.out, std::string("--resolution ") + h + " leaves ")) << r.out;
+        EXPECT_TRUE(contains(r.out, "grid cells per axis on [-2, 2]; at least 16 are needed (H <= 0.25)")) << r.out;
+    }
+    EXPECT_TRUE(contains(run("hjb --resolution 0.7").out, "leaves 6 grid cells"));
+    // 2/h beyond an int is refused, not wrapped to a negative node count.
+    const Result fine = run("hjb --resolution 1e-9");
+    EXPECT_EQ(fine.code, 2) << fine.out;
+    EXPECT_TRUE(contains(fine.out, "--resolution 1e-9 needs more than 1025² nodes")) << fine.out;
+    const Result zero = run("hjb --resolution 0");
+    EXPECT_EQ(zero.code, 2) << zero.out;
+    EXPECT_TRUE(contains(zero.out, "--resolution must be a grid spacing > 0 (got 0)")) << zero.out;
+    // The coarsest grid allowed (16 cells) is an approximation: the feedback from (1, 0)
+    // moves (1.75 s against the exact 2 s) and the errors are below 1, for both costs.
+    for (const char *cost : {"min_time", "lqr"})
+    {
+        const Result r = run(std::string("hjb --cost ") + cost + " --resolution 0.25 --json");
+        ASSERT_EQ(r.code, 0) << r.out;
+        EXPECT_EQ(jsonNumber(r.out, "nodes_per_axis"), 17.0) << r.out;
+        EXPECT_LT(jsonNumber(r.out, "max_error"), 1.0) << r.out;
+        EXPECT_GT(jsonNumber(r.out, "trajectory_time"), 1.5) << r.out;
+        EXPECT_LT(jsonNumber(r.out, "trajectory_time"), 2.5) << r.out;
+    }
+    EXPECT_TRUE(contains(run("hjb --help").out, "at most 0.25 (at least 16 cells per axis)"));
+}
+
 TEST(AnalyzeCli, SteerLqrDoubleIntegrator)
 {
     Result r = run("steer --system lqr_double_integrator --from 0,0 --to 1,0 --json");
