@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <set>
@@ -249,7 +250,15 @@ namespace kinosteer::harness
 
     std::vector<RunConsole> readConsole(std::istream &in, const std::string &name, std::vector<std::size_t> *lines)
     {
-        std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+        std::string text;
+        try
+        {
+            text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        }
+        catch (const std::exception &e)  // a folder: "basic_filebuf::underflow error reading the file: Is a directory"
+        {
+            throw LogFormatError(name + ": cannot read the console sidecar: " + e.what());
+        }
         if (in.bad())
             throw LogFormatError(name + ": cannot read the console sidecar");
         ConsoleReader r(std::move(text), name);

@@ -98,7 +98,7 @@ namespace kinosteer::harness
                                         std::vector<std::size_t> *lines = nullptr);
 
     /// Reads the console sidecar @p path (readConsole()).
-    /// @throws LogFormatError naming @p path when it cannot be opened or read.
+    /// @throws LogFormatError naming @p path when it cannot be opened or read (say it is a folder).
     std::vector<RunConsole> readConsoleFile(const std::string &path, std::vector<std::size_t> *lines = nullptr);
 
     /// Writes consoleText(@p runs) to @p path atomically.

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -149,6 +150,18 @@ TEST(ConsoleSidecar, FilesAreReadByPathAndAMissingOneIsNamed)
         EXPECT_EQ(std::string(e.what()).rfind(path + ":3: expected the level", 0), 0u) << e.what();
     }
     std::remove(path.c_str());
+    // A folder of that name: named, not the stream's bare message.
+    std::filesystem::create_directory(path);
+    try
+    {
+        readConsoleFile(path);
+        ADD_FAILURE() << "a folder read";
+    }
+    catch (const LogFormatError &e)
+    {
+        EXPECT_EQ(std::string(e.what()).rfind(path + ": cannot read the console sidecar", 0), 0u) << e.what();
+    }
+    std::filesystem::remove(path);
     try
     {
         readConsoleFile(path);
