@@ -19,20 +19,14 @@
 #include <vector>
 
 #include "DropInRrtStar.h"
+#include "detail/Statistics.h"
 
 using namespace kinosteer;
 using namespace kinosteer::dropin;
 
 namespace
 {
-    double median(std::vector<double> v)
-    {
-        if (v.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
+    using kinosteer::detail::median;
 }  // namespace
 
 int main(int argc, char **argv)

@@ -41,6 +41,7 @@
 #include <vector>
 
 #include "DropInRrtStar.h"
+#include "detail/Statistics.h"
 #include "kinosteer/ompl/SteeringNearestNeighbors.h"
 
 using namespace kinosteer;
@@ -175,15 +176,8 @@ namespace
         bool ours_;
     };
 
-    double median(std::vector<double> v)
-    {
-        v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-        if (v.empty())
-            return std::numeric_limits<double>::quiet_NaN();
-        std::sort(v.begin(), v.end());
-        const std::size_t n = v.size();
-        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-    }
+    /// Medians over the finite values (a run without a solution has no cost).
+    double median(const std::vector<double> &v) { return kinosteer::detail::finiteMedian(v); }
 
     enum class NnVariant
     {

@@ -19,6 +19,7 @@
 
 #include "detail/Json.h"
 #include "detail/Parse.h"
+#include "detail/Statistics.h"
 #include "harness/BenchmarkLogReader.h"
 #include "harness/Svg.h"
 
@@ -26,14 +27,7 @@ namespace kinosteer::harness
 {
     namespace
     {
-        double median(std::vector<double> v)
-        {
-            if (v.empty())
-                return std::numeric_limits<double>::quiet_NaN();
-            std::sort(v.begin(), v.end());
-            const std::size_t n = v.size();
-            return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-        }
+        using detail::median;
 
         double num(const std::map<std::string, std::string> &run, const std::string &key)
         {
