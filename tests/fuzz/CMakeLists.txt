@@ -14,6 +14,7 @@ add_library(kinosteer_fuzz_parsers STATIC
   ${_src}/harness/IniConfig.cpp
   ${_src}/harness/BenchmarkLog.cpp ${_src}/harness/BenchmarkLogReader.cpp
   ${_src}/harness/Report.cpp ${_src}/harness/Svg.cpp ${_src}/harness/RunRecord.cpp ${_src}/harness/ConsoleSidecar.cpp
+  ${_src}/harness/OutputFiles.cpp
   ${_src}/cli/MatrixArg.cpp
   ${_src}/collision/PlanarProblem.cpp ${_src}/collision/World.cpp ${_src}/collision/Footprint.cpp
   ${_src}/collision/Geometry2.cpp ${_src}/collision/MeshImport.cpp ${_src}/collision/ResourceResolver.cpp
