@@ -6,6 +6,7 @@ if(TARGET kinosteer_benchmark)
   kinosteer_add_plugin(stall SOURCES StallPlugin.cpp OUTPUT_DIRECTORY "${_stall_dir}")
   add_test(NAME runlimits_stalled_solve_is_a_timeout
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DWORK=${CMAKE_CURRENT_BINARY_DIR}/stall
+      -DBASE=${PROJECT_SOURCE_DIR}/tests/harness/data/tiny.cfg
       -P ${CMAKE_CURRENT_SOURCE_DIR}/stalled_solve.cmake)
   set_tests_properties(runlimits_stalled_solve_is_a_timeout PROPERTIES LABELS harness TIMEOUT 120
     ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${_stall_dir}")

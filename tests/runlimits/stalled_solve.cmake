@@ -7,31 +7,15 @@
 # ompl_benchmark_statistics.
 file(REMOVE_RECURSE "${WORK}")
 file(MAKE_DIRECTORY "${WORK}")
-file(WRITE "${WORK}/stall.cfg" "[problem]
-name = stall
-system = stall
-stall_after = 0
-world.primitives = box 0 -3 1 6
-robot.footprint = box 1.0 0.5 0.3
-start.x = -5
-start.y = 0
-start.theta = 0
-goal.x = 5
-goal.y = 0
-goal.theta = 0
-volume.min.x = -8
-volume.min.y = -7
-volume.max.x = 8
-volume.max.y = 7
-
-[benchmark]
-time_limit = 0.5
-run_count = 2
-seed = 1
-
-[planner]
-rrt =
-")
+# tiny.cfg's world with the stall system and one geometric RRT.
+file(READ "${BASE}" text)
+string(REGEX REPLACE "\\[planner\\].*" "[planner]\nrrt =\n" text "${text}")
+string(REPLACE "system = dubins" "system = stall\nstall_after = 0" text "${text}")
+string(REPLACE "turningradius = 1.0\n" "" text "${text}")
+file(WRITE "${WORK}/stall.cfg" "${text}")
+if(NOT text MATCHES "name = tiny\n.*system = stall\n.*time_limit = 0.5\n.*run_count = 2\n")
+  message(FATAL_ERROR "tiny.cfg changed: the stall config needs name tiny, time_limit 0.5, run_count 2:\n${text}")
+endif()
 string(TIMESTAMP t0 "%s")
 execute_process(COMMAND "${BENCH}" "${WORK}/stall.cfg" --output "${WORK}/out" --jobs 2 --quiet
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -52,7 +36,7 @@ if(NOT n EQUAL 2)
   message(FATAL_ERROR "expected 2 timeout warnings, got ${n}:\n${err}")
 endif()
 set(db "${WORK}/stall.db")
-execute_process(COMMAND /usr/bin/ompl_benchmark_statistics "${WORK}/out/stall.log" -d "${db}"
+execute_process(COMMAND /usr/bin/ompl_benchmark_statistics "${WORK}/out/tiny.log" -d "${db}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "ompl_benchmark_statistics failed:\n${o}\n${e}")
