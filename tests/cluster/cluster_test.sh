@@ -67,7 +67,7 @@ fi
 
 # Every shard wrote only files named for it.
 for k in 0 1 2 3; do
-  for ext in log paths; do
+  for ext in log paths console; do
     [ -s "out/cluster/cluster.shard${k}of4.$ext" ] || fail "out/cluster/cluster.shard${k}of4.$ext is missing"
   done
 done
@@ -87,7 +87,7 @@ grep -q "shards missing: 3/4" refused.txt || { cat refused.txt >&2; fail "the re
 # --- README: merge
 kinosteer_report --merge out/cluster/cluster.shard*of4.log
 # ---
-for f in cluster.log cluster.paths report.html summary.json; do
+for f in cluster.log cluster.paths cluster.console report.html summary.json; do
   [ -s "out/cluster/$f" ] || fail "the merge wrote no out/cluster/$f"
 done
 
