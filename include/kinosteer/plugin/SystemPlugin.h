@@ -150,8 +150,8 @@ namespace kinosteer::plugin
     /// keys.number(@p key, @p fallback), which must be finite and in [@p low, @p high]; else
     /// Keys::fail with "= V is outside the usable range [LOW, HIGH] UNITS (WHY)" (a value
     /// ≤ 0 when @p low > 0: "must be a finite number > 0, got V (the usable range …)").
-    /// @param units the units of the value and the range, e.g. "m/s" (empty: none)
-    /// @param why where the range comes from, e.g. "1e-6 to 1e6 times the workspace's diagonal, 28.3 m"
+    /// @p units are the units of the value and the range, e.g. "m/s" (empty: none); @p why
+    /// says where the range comes from, e.g. "1e-6 to 1e6 times the workspace's diagonal, 28.3 m".
     inline double rangedNumber(const Keys &keys, const std::string &key, double fallback, double low, double high,
                                const std::string &units, const std::string &why)
     {
@@ -171,10 +171,9 @@ namespace kinosteer::plugin
     /// workspace's diagonal for a length, the diagonal per second for a speed, …): it must be
     /// finite and in [1e-6·unit, 1e6·unit] (kUsableScaleLow, kUsableScaleHigh), else
     /// Keys::fail naming the range, e.g. "= 1e-200 is outside the usable range [2.83e-05,
-    /// 2.83e+07] m (1e-6 to 1e6 times the workspace's diagonal, 28.3 m)".
-    /// @param units the units of the value, e.g. "m"
-    /// @param unitText what @p unit is, e.g. "the workspace's diagonal" (its value and
-    ///        @p units are appended)
+    /// 2.83e+07] m (1e-6 to 1e6 times the workspace's diagonal, 28.3 m)". @p units are the
+    /// units of the value, e.g. "m"; @p unitText says what @p unit is, e.g. "the workspace's
+    /// diagonal" (its value and @p units are appended).
     inline double scaledNumber(const Keys &keys, const std::string &key, double fallback, double unit,
                                const std::string &units, const std::string &unitText)
     {
@@ -201,10 +200,9 @@ namespace kinosteer::plugin
     }
 
     /// Reads propagation_step (s, default 0.1) and min/max_control_steps (whole steps,
-    /// defaults 1 and 50, min ≤ max) into @p setup.
-    /// @param timeScale the system's time scale in seconds (the time to cross the workspace's
-    ///        diagonal at its speed): propagation_step must be 1e-6 to 1e6 times it
-    ///        (scaledNumber()); 0: any finite step > 0.
+    /// defaults 1 and 50, min ≤ max) from @p keys into @p setup. @p timeScale is the system's
+    /// time scale in seconds (the time to cross the workspace's diagonal at its speed):
+    /// propagation_step must be 1e-6 to 1e6 times it (scaledNumber()); 0: any finite step > 0.
     inline void readPropagationKeys(const Keys &keys, SystemSetup &setup, double timeScale = 0.0)
     {
         setup.propagationStep =
