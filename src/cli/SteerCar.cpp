@@ -74,6 +74,11 @@ namespace kinosteer::cli
             const double rho = steer.turningRadius();
             requireReached(system, err, std::hypot(to.x - from.x, to.y - from.y) + rho * kPi,
                            "turning radius " + formatPrecision(rho, 6));
+            // The position alone, against the query's and the path's size: ρ·π in the scale
+            // above would let a radius of 1e200 return an empty path 3.6 m short of the goal.
+            requireReached(system, std::hypot(end.x - to.x, end.y - to.y),
+                           std::hypot(to.x - from.x, to.y - from.y) + p.length(),
+                           "position only, turning radius " + formatPrecision(rho, 6));
             const double cost = steer.cost(best);
             std::size_t n = 0;
             if (args.has("all"))

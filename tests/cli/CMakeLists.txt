@@ -40,6 +40,11 @@ if(TARGET kinosteer_analyze)
     steer --system dubins --from 0,0,0 --to 2,3,0 --radius -1)
   kinosteer_cli_test(steer_zero_radius 2 "" "--radius must be > 0"
     steer --system reeds_shepp --from 0,0,0 --to 2,3,0 --radius 0)
+  # A radius of 1e200 gave an empty path 3.6 m short of the goal with exit status 0.
+  kinosteer_cli_test(steer_huge_radius 1 "" "dubins: the computed path misses the goal by 3.60555 \\(position only, turning radius 1e\\+200\\)"
+    steer --system dubins --from 0,0,0 --to 2,3,0 --radius 1e200)
+  kinosteer_cli_test(steer_rs_huge_radius 1 "" "reeds_shepp: the computed path misses the goal"
+    steer --system reeds_shepp --from 0,0,0 --to 2,3,0 --radius 1e200)
   kinosteer_cli_test(steer_unknown_option 2 "" "unknown option --speed"
     steer --system dubins --from 0,0,0 --to 2,3,0 --speed 3)
   kinosteer_cli_test(steer_missing_to 2 "" "missing required option --to"
