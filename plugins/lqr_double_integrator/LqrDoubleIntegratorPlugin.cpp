@@ -150,7 +150,7 @@ namespace kinosteer::plugins
                                           "L per second",
                                           d::kVMax)},
                     {"energy_weight",
-                     withDefault("r of the fixed-final-state cost tau + r*integral(|a|^2), s^5/m^2", d::kEnergyWeight)},
+                     withDefault("r of the fixed-final-state cost tau + r*integral(|a|^2), s^4/m^2", d::kEnergyWeight)},
                     {"lqr.q_position", withDefault("LQR state weight on the positions, Q = diag(q_p I, q_v I); "
                                                    "usable range [1e-5, 1e5] like every LQR weight",
                                                    d::kQPosition)},

@@ -38,7 +38,7 @@ namespace kinosteer::defaults
     {
         inline constexpr double kAMax = 1.0;          ///< |a_i| bound, m/s²
         inline constexpr double kVMax = 2.0;          ///< |v_i| bound, m/s
-        inline constexpr double kEnergyWeight = 1.0;  ///< r of the cost τ + r∫‖a‖², s⁵/m²
+        inline constexpr double kEnergyWeight = 1.0;  ///< r of the cost τ + r∫‖a‖², s⁴/m²
         inline constexpr double kQPosition = 1.0;     ///< LQR Q on the positions
         inline constexpr double kQVelocity = 1.0;     ///< LQR Q on the velocities
         inline constexpr double kLqrR = 1.0;          ///< LQR R = r·I

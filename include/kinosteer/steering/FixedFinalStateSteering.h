@@ -80,7 +80,7 @@ namespace kinosteer
         using Path = FixedFinalStatePath<D>;
 
         /// @param limits bounds the connections are checked against (validated)
-        /// @param r energy weight of the cost τ + r∫‖a‖², s⁵/m² (> 0)
+        /// @param r energy weight of the cost τ + r∫‖a‖², s⁴/m² (∫‖a‖² dt is in m²/s³) (> 0)
         /// @throws std::invalid_argument when r is not positive and finite, or the limits are invalid.
         explicit FixedFinalStateSteering(const DoubleIntegratorLimits<D> &limits, double r = 1.0)
           : limits_(limits), r_(r), rootR_(std::sqrt(r)), quarterRootR_(std::sqrt(std::sqrt(r)))
