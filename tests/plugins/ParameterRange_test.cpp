@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "harness/PluginLoader.h"
+#include "NumberKeys.h"
 #include "kinosteer/ompl/OmplCompat.h"
 #include "kinosteer/steering/Angle.h"
 
@@ -28,26 +29,7 @@ namespace oc = ompl::control;
 
 namespace
 {
-    /// Keys from a map of numbers (the rest take their defaults); fail() throws "key K: message".
-    class NumberKeys : public plugin::Keys
-    {
-    public:
-        explicit NumberKeys(std::map<std::string, double> values) : values_(std::move(values)) {}
-        bool has(const std::string &key) const override { return values_.count(key) > 0; }
-        double number(const std::string &key, double fallback) const override
-        {
-            const auto it = values_.find(key);
-            return it == values_.end() ? fallback : it->second;
-        }
-        std::string string(const std::string &, const std::string &fallback) const override { return fallback; }
-        [[noreturn]] void fail(const std::string &key, const std::string &message) const override
-        {
-            throw std::runtime_error("key " + key + ": " + message);
-        }
-
-    private:
-        std::map<std::string, double> values_;
-    };
+    using test::NumberKeys;
 
     /// The workspace of every case: [-10, 10]², diagonal L = 20√2 ≈ 28.28 m.
     ob::RealVectorBounds workspace()

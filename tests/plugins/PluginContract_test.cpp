@@ -23,6 +23,7 @@
 #include "kinosteer/ompl/OmplCompat.h"
 #include "kinosteer/steering/Angle.h"
 #include "harness/PluginLoader.h"
+#include "NumberKeys.h"
 
 using namespace kinosteer;
 namespace ob = ompl::base;
@@ -30,26 +31,7 @@ namespace oc = ompl::control;
 
 namespace
 {
-    /// Keys from a map of numbers (the rest take their defaults).
-    class NumberKeys : public plugin::Keys
-    {
-    public:
-        explicit NumberKeys(std::map<std::string, double> values) : values_(std::move(values)) {}
-        bool has(const std::string &key) const override { return values_.count(key) > 0; }
-        double number(const std::string &key, double fallback) const override
-        {
-            const auto it = values_.find(key);
-            return it == values_.end() ? fallback : it->second;
-        }
-        std::string string(const std::string &, const std::string &fallback) const override { return fallback; }
-        [[noreturn]] void fail(const std::string &key, const std::string &message) const override
-        {
-            throw std::runtime_error("key " + key + ": " + message);
-        }
-
-    private:
-        std::map<std::string, double> values_;
-    };
+    using test::NumberKeys;
 
     /// No keys set: every plugin's defaults.
     class DefaultKeys : public plugin::Keys
