@@ -74,7 +74,8 @@ foreach(pc kinosteer kinosteer-steering kinosteer-analysis kinosteer-ompl kinost
 endforeach()
 execute_process(COMMAND ${PKG_CONFIG} --cflags --libs kinosteer-steering OUTPUT_VARIABLE pc_flags
                 OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE rc)
-if(NOT rc EQUAL 0 OR pc_flags MATCHES "ompl|fcl|assimp")
+# (Flags of OMPL, FCL or assimp, not a path that happens to hold the word, e.g. build-ompl2/.)
+if(NOT rc EQUAL 0 OR pc_flags MATCHES "(^| )-l(ompl|fcl|assimp)( |$)|/include/(ompl|fcl|assimp)")
   message(FATAL_ERROR "pkg-config kinosteer-steering: '${pc_flags}'")
 endif()
 separate_arguments(pc_flags UNIX_COMMAND "${pc_flags}")
