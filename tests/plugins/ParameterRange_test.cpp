@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -137,7 +138,15 @@ namespace
         if (s.controlTraversal && isFinite(s.pose(r)))
         {
             const auto tr = s.controlTraversal(x, c, s.propagationStep);
-            EXPECT_LT(poseGap(tr->pose(s.propagationStep), s.pose(r)), 1e-9 * (1.0 + std::hypot(s.pose(r).x, s.pose(r).y)))
+            // The traversal and propagate() agree to the rounding of the step's length and
+            // turning: a step of 2.8e7 s at the top of the range turns ~1e8 rad, whose last bit
+            // is ~1.5e-8 rad (the control is sampled, so any step of the range can come).
+            const collision::SpeedBound sb = tr->speedBound(0.0);
+            const double motion = (sb.linear + sb.angular) * s.propagationStep;
+            EXPECT_TRUE(std::isfinite(motion)) << "speed bound " << sb.linear << ", " << sb.angular;
+            EXPECT_LT(poseGap(tr->pose(s.propagationStep), s.pose(r)),
+                      1e-9 * (1.0 + std::hypot(s.pose(r).x, s.pose(r).y)) +
+                          4.0 * std::numeric_limits<double>::epsilon() * motion)
                 << "control traversal";
         }
         if (prop->canSteer())
