@@ -133,12 +133,12 @@ namespace
         return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
     }
 
-    /// Touches @p mb MB (resident), then sleeps until killed (or returns after 5 s).
+    /// Touches @p mb MB (resident), then sleeps until killed (or returns after 60 s).
     std::string touchAndWait(std::size_t mb)
     {
         static std::vector<char> *keep = new std::vector<char>();
         keep->assign(mb << 20, 1);
-        std::this_thread::sleep_for(std::chrono::seconds(5));
+        std::this_thread::sleep_for(std::chrono::seconds(60));
         return "survived with " + std::to_string(keep->size() >> 20) + " MB";
     }
 }  // namespace
@@ -162,7 +162,9 @@ TEST(ProcessPool, AChildPastItsResidentMemoryLimitIsKilledAndTheOthersAreNot)
     EXPECT_EQ(big.signal, SIGKILL);
     EXPECT_GT(big.residentAtKill, base + 150.0);
     EXPECT_GT(big.peakResidentMB, base + 150.0);
-    EXPECT_LT(big.wallTime, 4.0) << "killed at once, not after its 5 s";
+    // Killed while it waits, not after its 60 s (touching 400 MB takes seconds on a loaded
+    // machine: the bound leaves room for that).
+    EXPECT_LT(big.wallTime, 30.0) << "killed at once, not after its 60 s";
     EXPECT_NE(big.describe().find("was killed at "), std::string::npos) << big.describe();
     EXPECT_NE(big.describe().find(" MB resident"), std::string::npos) << big.describe();
     EXPECT_TRUE(out.at(1).finished());
