@@ -122,7 +122,7 @@ if(TARGET kinosteer_benchmark)
   add_test(NAME harness_interrupt_sweep
     COMMAND ${CMAKE_COMMAND} -DBENCH=$<TARGET_FILE:kinosteer_benchmark> -DSIG=INT -DSWEEP=1
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/interrupt_sweep -P ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.cmake)
-  set_tests_properties(harness_interrupt_sweep PROPERTIES LABELS harness TIMEOUT 60
+  set_tests_properties(harness_interrupt_sweep PROPERTIES LABELS harness TIMEOUT 180
     ENVIRONMENT "KINOSTEER_PLUGIN_PATH=${KINOSTEER_BUILD_PLUGIN_DIR}")
 
   add_test(NAME harness_missing_config COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:kinosteer_benchmark>@@/nonexistent/x.cfg

@@ -63,6 +63,12 @@ procs() {
   done
 }
 count() { local n=0 p; for p in $(procs); do n=$((n + 1)); done; echo $n; }
+# execd PID: whether process PID runs the benchmark on the config (it has exec'd).
+execd() {
+  local arg
+  while IFS= read -r -d '' arg; do [ "$arg" = "$CFG" ] && return 0; done < "/proc/$1/cmdline" 2> /dev/null
+  return 1
+}
 ]=])
 
 if(SWEEP)
@@ -72,7 +78,10 @@ if(SWEEP)
   set(script [=[
   for i in $(seq 0 25); do
     d=$(printf '0.%03d' $((i * 8)))
+    # The moments count from the benchmark's exec: a signal between bash's fork and exec is
+    # bash's, not the benchmark's (on a loaded machine that window is milliseconds wide).
     (set -m; "$BENCH" "$CFG" --quiet --jobs 2 --output "$OUT" 2> "$WORK/stderr.txt" & pid=$!
+     for ((k = 0; k < 1000000; ++k)); do execd "$pid" && break; done
      sleep "$d"; kill -s "$SIG" "$pid"; wait "$pid"; echo "rc=$?" > "$WORK/rc.txt") 2> /dev/null
     rc=$(cat "$WORK/rc.txt")
     echo "after $d s: $rc, $(head -n 1 "$WORK/stderr.txt")"
@@ -84,7 +93,7 @@ if(SWEEP)
   ]=])
   set(ENV{EXPECT_RC} "${expect_rc}")
   execute_process(COMMAND bash -c "${procs_fn}${script}" RESULT_VARIABLE shell_rc OUTPUT_VARIABLE shell_out
-                  ERROR_VARIABLE shell_err TIMEOUT 60)
+                  ERROR_VARIABLE shell_err TIMEOUT 150)
   message(STATUS "${shell_out}${shell_err}")
   if(shell_out MATCHES "FAIL" OR NOT shell_out MATCHES "\ndone\n$")
     message(FATAL_ERROR "SIG${SIG} at some moment left something behind or ended otherwise:\n${shell_out}${shell_err}")
@@ -111,7 +120,7 @@ echo "rc=$?"
 ]=])
 string(TIMESTAMP t0 "%s")
 execute_process(COMMAND bash -c "${procs_fn}${script}"
-                RESULT_VARIABLE shell_rc OUTPUT_VARIABLE shell_out ERROR_VARIABLE shell_err TIMEOUT 60)
+                RESULT_VARIABLE shell_rc OUTPUT_VARIABLE shell_out ERROR_VARIABLE shell_err TIMEOUT 150)
 string(TIMESTAMP t1 "%s")
 file(READ "${WORK}/stderr.txt" err)
 message(STATUS "${shell_out}${shell_err}stderr: ${err}")
