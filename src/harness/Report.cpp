@@ -1212,14 +1212,6 @@ namespace kinosteer::harness
         return report;
     }
 
-    std::string writeReportFiles(const std::string &dir, const ReportFiles &files)
-    {
-        OutputSet out;
-        const std::string report = addReportFiles(out, dir, files);
-        out.commit();
-        return report;
-    }
-
     ReportFiles renderRunReport(const IniConfig &config, const BenchmarkResult &result)
     {
         ReportInput in;
@@ -1231,11 +1223,6 @@ namespace kinosteer::harness
         in.sidecar.paths = result.paths;
         in.sidecar.warnings = result.warnings;
         return renderReport({in});
-    }
-
-    std::string writeReport(const std::string &dir, const IniConfig &config, const BenchmarkResult &result)
-    {
-        return writeReportFiles(dir, renderRunReport(config, result));
     }
 
     void writeDrawing(std::ostream &stream, const DrawingSidecar &s)

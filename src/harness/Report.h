@@ -148,19 +148,8 @@ namespace kinosteer::harness
     /// @throws std::runtime_error naming the file that could not be written.
     std::string addReportFiles(OutputSet &out, const std::string &dir, const ReportFiles &files);
 
-    /// Writes DIR/summary.json and DIR/report.html all or nothing (one OutputSet): both to
-    /// temporary names first, renamed into place only when both are written; a failure leaves
-    /// neither and previous files of those names as they were. Returns the report path.
-    /// @throws std::runtime_error naming the file that could not be written.
-    std::string writeReportFiles(const std::string &dir, const ReportFiles &files);
-
     /// The report of a benchmark just run (report.html and summary.json's texts).
     ReportFiles renderRunReport(const IniConfig &config, const BenchmarkResult &result);
-
-    /// Writes DIR/report.html and DIR/summary.json (all or nothing) of a benchmark just run;
-    /// returns the report path.
-    /// @throws std::runtime_error naming the file that could not be written.
-    std::string writeReport(const std::string &dir, const IniConfig &config, const BenchmarkResult &result);
 
     /// The drawing sidecar format, line based (numbers at full precision, so a report
     /// rebuilt from a log and its sidecar is the report of the run, byte for byte):
