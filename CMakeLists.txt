@@ -38,8 +38,8 @@ if(OMPL_VERSION VERSION_LESS 1.5 OR OMPL_VERSION VERSION_GREATER_EQUAL 3)
 endif()
 message(STATUS "Kinosteer: OMPL ${OMPL_VERSION} from ${ompl_DIR}")
 set(KINOSTEER_OMPL_VERSION_FOUND "${OMPL_VERSION}" CACHE INTERNAL "the OMPL version this build uses")
-# CMAKE_INSTALL_RPATH_USE_LINK_PATH skips folders inside this project's trees, and CI builds
-# OMPL 2 into build-ompl2/ompl: name the folder of libompl outright unless it is a system one.
+# CMAKE_INSTALL_RPATH_USE_LINK_PATH skips folders inside this project's trees (an OMPL built
+# into a build folder): name the folder of libompl outright unless it is a system one.
 set(KINOSTEER_OMPL_RPATH "")
 get_target_property(_ompl_links kinosteer::ompl_upstream INTERFACE_LINK_LIBRARIES)
 foreach(_lib IN LISTS _ompl_links)

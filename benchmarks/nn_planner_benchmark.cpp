@@ -17,6 +17,7 @@
 //   nn_planner_benchmark [--parking configs/default.cfg] [--maze DIR/Maze_kcar.cfg]
 //                        [--runs 5] [--times 1,5] [--seed 7] [--planners rrtstar,prmstar,rrt,bitstar]
 //                        [--worlds parking,maze] [--cars dubins,reeds_shepp]
+//                        [--variants ompl+ompl,ours+ompl,ours+ours]  (ratios are to the first listed)
 
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
@@ -28,6 +29,7 @@
 #include <ompl/tools/config/SelfConfig.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -39,6 +41,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+#include <stdexcept>
+#include <unistd.h>
+#include <sys/wait.h>
 
 #include "DropInRrtStar.h"
 #include "detail/Statistics.h"
@@ -87,13 +92,25 @@ namespace
         T nearest(const T &d) const override
         {
             T r{};
+            const double e0 = evaluations();
             timed([&] { r = inner_->nearest(d); });
+            nearestSolves_ += evaluations() - e0;
+            ++nearestCalls_;
             return r;
         }
         void nearestK(const T &d, std::size_t k, std::vector<T> &n) const override
         {
+            const double e0 = evaluations();
             timed([&] { inner_->nearestK(d, k, n); });
+            nearestKSolves_ += evaluations() - e0;
+            ++nearestKCalls_;
+            kSum_ += static_cast<double>(k);
         }
+        /// Exact solves per nearest() and per nearestK() call, and the mean k (ours only).
+        /// NaN when there was no such call.
+        double solvesPerNearest() const { return nearestCalls_ > 0 ? nearestSolves_ / nearestCalls_ : kNan; }
+        double solvesPerNearestK() const { return nearestKCalls_ > 0 ? nearestKSolves_ / nearestKCalls_ : kNan; }
+        double meanK() const { return nearestKCalls_ > 0 ? kSum_ / nearestKCalls_ : kNan; }
         void nearestR(const T &d, double r, std::vector<T> &n) const override
         {
             timed([&] { inner_->nearestR(d, r, n); });
@@ -114,6 +131,9 @@ namespace
         std::shared_ptr<ompl::NearestNeighbors<T>> inner_;
         std::atomic<long long> *ns_;
         mutable std::atomic<std::uint64_t> queries_{0};
+        static constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+        // Planners query from one thread; these are diagnostics only.
+        mutable double nearestSolves_{0}, nearestKSolves_{0}, nearestCalls_{0}, nearestKCalls_{0}, kSum_{0};
     };
 
     /// The element type of a NearestNeighbors<T>.
@@ -151,15 +171,17 @@ namespace
             P::setup();
         }
         std::atomic<long long> nnNanoseconds{0};
-        /// Exact distance evaluations per query of SteeringNearestNeighbors (NaN for OMPL's).
-        double solvesPerQuery() const
+        /// Exact solves of SteeringNearestNeighbors per nearest() call, per nearestK() call, and
+        /// the mean k of nearestK() (NaN for OMPL's structures).
+        std::array<double, 3> solves() const
         {
             using NN = typename std::decay_t<decltype(this->nn_)>::element_type;
             using E = typename NeighborElement<NN>::type;
+            const double nan = std::numeric_limits<double>::quiet_NaN();
             const auto *t = dynamic_cast<const TimedNeighbors<E> *>(this->nn_.get());
             if (t == nullptr || t->evaluations() < 0.0 || t->queries() == 0)
-                return std::numeric_limits<double>::quiet_NaN();
-            return t->evaluations() / static_cast<double>(t->queries());
+                return {nan, nan, nan};
+            return {t->solvesPerNearest(), t->solvesPerNearestK(), t->meanK()};
         }
         /// Elements in the structure (RRT's tree size).
         double treeSize() const { return this->nn_ ? static_cast<double>(this->nn_->size()) : 0.0; }
@@ -175,6 +197,22 @@ namespace
         }
         bool ours_;
     };
+
+    /// Solves per call, one decimal.
+    std::string formatSolves(double solves)
+    {
+        char b[32];
+        std::snprintf(b, sizeof b, "%.1f", solves);
+        return b;
+    }
+
+    /// "S (k)": solves per nearestK call and the mean k.
+    std::string formatSolvesK(double solves, double k)
+    {
+        char b[48];
+        std::snprintf(b, sizeof b, "%.1f (%.0f)", solves, k);
+        return b;
+    }
 
     /// Medians over the finite values (a run without a solution has no cost).
     double median(const std::vector<double> &v) { return kinosteer::detail::finiteMedian(v); }
@@ -200,11 +238,16 @@ namespace
         std::vector<Sample> at;  ///< one per time
         double nnShare{0};       ///< NN time / planning time
         bool solvedExactly{false};
-        double solvesPerQuery{std::numeric_limits<double>::quiet_NaN()};  ///< ours only; add/remove count as queries
+        /// Ours only: exact solves per nearest() and per nearestK() call, and nearestK's mean k.
+        std::array<double, 3> solves{{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
+                                      std::numeric_limits<double>::quiet_NaN()}};
+        /// The run's process ended abnormally (Debian's OMPL aborts on its own Dubins
+        /// assertions); it counts as unsolved with no iterations.
+        bool crashed{false};
     };
 
     /// One seeded run: samples at every time of @p times (ascending), stops at the last.
-    RunResult run(const ParkingLot &lot, bool parking, Car car, const std::string &planner, NnVariant variant,
+    RunResult runInProcess(const ParkingLot &lot, bool parking, Car car, const std::string &planner, NnVariant variant,
                   std::uint32_t seed, const std::vector<double> &times)
     {
         namespace ob = ompl::base;
@@ -230,13 +273,16 @@ namespace
         ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
         std::function<double()> iterations;
-        std::function<double()> solves = [] { return std::numeric_limits<double>::quiet_NaN(); };
+        std::function<std::array<double, 3>()> solves = [] {
+            const double nan = std::numeric_limits<double>::quiet_NaN();
+            return std::array<double, 3>{{nan, nan, nan}};
+        };
         std::atomic<long long> *nnNs = nullptr;
         ob::PlannerPtr p;
         if (planner == "rrtstar")
         {
             auto q = std::make_shared<Instrumented<og::RRTstar>>(si, oursNN);
-            solves = [q] { return q->solvesPerQuery(); };
+            solves = [q] { return q->solves(); };
             iterations = [q] { return static_cast<double>(q->numIterations()); };
             nnNs = &q->nnNanoseconds;
             p = q;
@@ -244,7 +290,7 @@ namespace
         else if (planner == "rrt")
         {
             auto q = std::make_shared<Instrumented<og::RRT>>(si, oursNN);
-            solves = [q] { return q->solvesPerQuery(); };
+            solves = [q] { return q->solves(); };
             // RRT has no iteration counter: its tree size (states added).
             iterations = [q] { return q->treeSize(); };
             nnNs = &q->nnNanoseconds;
@@ -253,7 +299,7 @@ namespace
         else if (planner == "prmstar")
         {
             auto q = std::make_shared<Instrumented<og::PRMstar>>(si, oursNN);
-            solves = [q] { return q->solvesPerQuery(); };
+            solves = [q] { return q->solves(); };
             iterations = [q] { return static_cast<double>(q->milestoneCount()); };
             nnNs = &q->nnNanoseconds;
             p = q;
@@ -297,9 +343,84 @@ namespace
         done = true;
         r.solvedExactly = status == ob::PlannerStatus::EXACT_SOLUTION;
         sampler.join();
-        r.solvesPerQuery = solves();
+        r.solves = solves();
         if (nnNs != nullptr)
             r.nnShare = static_cast<double>(nnNs->load()) * 1e-9 / elapsed;
+        return r;
+    }
+    /// runInProcess() in a child process, whose result comes back through a pipe: an abort
+    /// inside OMPL ends that run only (recorded as crashed).
+    RunResult run(const ParkingLot &lot, bool parking, Car car, const std::string &planner, NnVariant variant,
+                  std::uint32_t seed, const std::vector<double> &times)
+    {
+        // The result as doubles: per time (iterations, cost), then share, solved, 3 solve figures.
+        const std::size_t n = 2 * times.size() + 5;
+        int fds[2];
+        if (pipe(fds) != 0)
+            throw std::runtime_error("nn_planner_benchmark: pipe failed");
+        std::fflush(stdout);
+        const pid_t pid = fork();
+        if (pid < 0)
+            throw std::runtime_error("nn_planner_benchmark: fork failed");
+        if (pid == 0)
+        {
+            close(fds[0]);
+            const RunResult r = runInProcess(lot, parking, car, planner, variant, seed, times);
+            std::vector<double> out;
+            for (const Sample &a : r.at)
+            {
+                out.push_back(a.iterations);
+                out.push_back(a.cost);
+            }
+            out.push_back(r.nnShare);
+            out.push_back(r.solvedExactly ? 1.0 : 0.0);
+            out.insert(out.end(), r.solves.begin(), r.solves.end());
+            const char *p = reinterpret_cast<const char *>(out.data());
+            std::size_t left = out.size() * sizeof(double);
+            while (left > 0)
+            {
+                const ssize_t w = write(fds[1], p, left);
+                if (w <= 0)
+                    _exit(3);
+                p += w;
+                left -= static_cast<std::size_t>(w);
+            }
+            _exit(0);
+        }
+        close(fds[1]);
+        std::vector<double> in(n, 0.0);
+        char *p = reinterpret_cast<char *>(in.data());
+        std::size_t got = 0;
+        while (got < n * sizeof(double))
+        {
+            const ssize_t r = read(fds[0], p + got, n * sizeof(double) - got);
+            if (r <= 0)
+                break;
+            got += static_cast<std::size_t>(r);
+        }
+        close(fds[0]);
+        int status = 0;
+        waitpid(pid, &status, 0);
+        RunResult r;
+        r.at.resize(times.size());
+        if (got != n * sizeof(double) || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        {
+            // Left out of the iteration medians, counted as unsolved.
+            r.crashed = true;
+            for (Sample &a : r.at)
+                a.iterations = std::numeric_limits<double>::quiet_NaN();
+            r.nnShare = std::numeric_limits<double>::quiet_NaN();
+            return r;
+        }
+        for (std::size_t i = 0; i < times.size(); ++i)
+        {
+            r.at[i].iterations = in[2 * i];
+            r.at[i].cost = in[2 * i + 1];
+        }
+        r.nnShare = in[2 * times.size()];
+        r.solvedExactly = in[2 * times.size() + 1] != 0.0;
+        for (std::size_t j = 0; j < 3; ++j)
+            r.solves[j] = in[2 * times.size() + 2 + j];
         return r;
     }
 }  // namespace
@@ -323,7 +444,7 @@ int main(int argc, char **argv)
         return out;
     };
     std::vector<std::string> planners{"rrtstar", "prmstar", "rrt", "bitstar"}, worlds{"parking", "maze"},
-        cars{"reeds_shepp", "dubins"};
+        cars{"reeds_shepp", "dubins"}, variantNames{"ompl+ompl", "ours+ompl", "ours+ours"};
     for (int i = 1; i + 1 < argc; i += 2)
     {
         const std::string key = argv[i], value = argv[i + 1];
@@ -341,6 +462,8 @@ int main(int argc, char **argv)
             worlds = split(value);
         else if (key == "--cars")
             cars = split(value);
+        else if (key == "--variants")
+            variantNames = split(value);
         else if (key == "--times")
         {
             times.clear();
@@ -355,7 +478,7 @@ int main(int argc, char **argv)
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // RRT* warns about the asymmetric Dubins distance
     std::printf("| world | car | planner | variant | t (s) | median iterations | ratio | median cost | cost ratio | "
-                "solved | NN share | solves/NN call |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "solved | NN share | solves/nearest | solves/nearestK (k) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string &world : worlds)
     {
         const bool parking = world == "parking";
@@ -369,9 +492,13 @@ int main(int argc, char **argv)
             {
                 if (car == Car::Dubins && (planner == "prmstar" || planner == "bitstar"))
                     continue;  // they need a symmetric distance
-                std::vector<NnVariant> variants{NnVariant::OmplOmpl, NnVariant::OursOurs};
-                if (planner == "rrtstar")
-                    variants.insert(variants.begin() + 1, NnVariant::OursOmpl);
+                std::vector<NnVariant> variants;
+                for (NnVariant v : {NnVariant::OmplOmpl, NnVariant::OursOmpl, NnVariant::OursOurs})
+                    if (std::find(variantNames.begin(), variantNames.end(), name(v)) != variantNames.end() &&
+                        (v != NnVariant::OursOmpl || planner == "rrtstar"))
+                        variants.push_back(v);
+                if (variants.empty())
+                    continue;
                 std::map<NnVariant, std::vector<RunResult>> results;
                 for (int k = 0; k < runs; ++k)
                     for (NnVariant v : variants)
@@ -381,29 +508,40 @@ int main(int argc, char **argv)
                     double baseIt = 0, baseCost = 0;
                     for (NnVariant v : variants)
                     {
-                        std::vector<double> it, cost, share, solves;
-                        int solved = 0;
+                        std::vector<double> it, cost, share, solves1, solvesK, meanK;
+                        int solved = 0, crashed = 0;
                         for (const RunResult &r : results[v])
                         {
                             it.push_back(r.at[t].iterations);
                             cost.push_back(r.at[t].cost);
                             share.push_back(r.nnShare);
-                            solves.push_back(r.solvesPerQuery);
+                            solves1.push_back(r.solves[0]);
+                            solvesK.push_back(r.solves[1]);
+                            meanK.push_back(r.solves[2]);
                             solved += std::isfinite(r.at[t].cost) ? 1 : 0;
+                            crashed += r.crashed ? 1 : 0;
                         }
                         const double mi = median(it), mc = median(cost);
-                        if (v == NnVariant::OmplOmpl)
+                        if (v == variants.front())
                         {
                             baseIt = mi;
                             baseCost = mc;
                         }
-                        std::printf("| %s | %s | %s | %s | %g | %.0f | %.2f | %.3f | %.3f | %d/%d | %s | %.1f |\n", world.c_str(),
+                        // Solves per nearest() and per nearestK() (with the mean k), ours only.
+                        const double s1 = median(solves1), sk = median(solvesK), mk = median(meanK);
+                        char solveText[96];
+                        std::snprintf(solveText, sizeof solveText, "%s | %s",
+                                      std::isfinite(s1) ? formatSolves(s1).c_str() : "–",
+                                      std::isfinite(sk) && std::isfinite(mk) ? formatSolvesK(sk, mk).c_str() : "–");
+                        const std::string solvedText = std::to_string(solved) + "/" + std::to_string(runs) +
+                                                       (crashed > 0 ? " (" + std::to_string(crashed) + " crashed)" : "");
+                        std::printf("| %s | %s | %s | %s | %g | %.0f | %.2f | %.3f | %.3f | %s | %s | %s |\n", world.c_str(),
                                     name(car), planner.c_str(), name(v), times[t], mi, mi / baseIt, mc, mc / baseCost,
-                                    solved, runs,
+                                    solvedText.c_str(),
                                     planner == "bitstar" ? "n/a"
                                                          : (std::to_string(static_cast<int>(std::lround(100 * median(share)))) + " %")
                                                                .c_str(),
-                                    median(solves));
+                                    solveText);
                         std::fflush(stdout);
                     }
                 }

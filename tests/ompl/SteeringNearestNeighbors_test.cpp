@@ -152,8 +152,9 @@ namespace
     }
 
     /// Every query type against NearestNeighborsLinear, for one tree and distance function.
+    /// @p expectDirected: 1 the directed Dubins bound must be in use at the end, 0 it must not, −1 either.
     void compareWithLinear(const NamedSpace &ns, const Distance &d, std::mt19937_64 &rng, std::size_t treeSize,
-                           std::size_t queries, double clusterFraction)
+                           std::size_t queries, double clusterFraction, int expectDirected = -1)
     {
         Tree tree(ns.space);
         SteeringNearestNeighbors<Motion *> nn(ns.space);
@@ -204,6 +205,10 @@ namespace
             // No exact distance was ever below its bound (the safety net stayed off).
             EXPECT_TRUE(nn.prunes()) << ns.name;
         }
+        if (expectDirected >= 0 && ns.expectBound && treeSize >= 64)
+        {
+            EXPECT_EQ(nn.usesDirectedBound(), expectDirected == 1) << ns.name;
+        }
     }
 }  // namespace
 
@@ -220,12 +225,104 @@ TEST(SteeringNearestNeighbors, MatchesBruteForceBothArgumentOrders)
         const Distance forward = [s](Motion *const &a, Motion *const &b) { return s->distance(a->state, b->state); };
         const Distance backward = [s](Motion *const &a, Motion *const &b) { return s->distance(b->state, a->state); };
         const std::size_t n = kinosteer::test::scaled(600);
-        compareWithLinear(ns, forward, rng, n, kinosteer::test::scaled(25), 0.3);
-        compareWithLinear(ns, backward, rng, n, kinosteer::test::scaled(25), 0.3);
+        // The forward-only Dubins cost learns its argument order: the directed bound prunes
+        // d(element → query) and is never used for the reversed function.
+        const int directed = ns.name == "dubins" ? 1 : 0;
+        compareWithLinear(ns, forward, rng, n, kinosteer::test::scaled(25), 0.3, directed);
+        compareWithLinear(ns, backward, rng, n, kinosteer::test::scaled(25), 0.3, 0);
         // A clustered tree (most states within 5 cm of another) and a tiny one (below the grid's threshold).
         compareWithLinear(ns, forward, rng, n, kinosteer::test::scaled(10), 0.9);
         compareWithLinear(ns, backward, rng, 12, kinosteer::test::scaled(10), 0.0);
     }
+}
+
+// The directed bound of the forward-only Dubins cost is a lower bound of the exact Dubins
+// length a → b: random pairs, and pairs whose positions lie on and just off the turning
+// circles of either pose (where the point reach switches between CS and CC), straight ahead
+// and behind, at several turning radii; and fastAtan2 is within its stated error.
+TEST(SteeringNearestNeighbors, DirectedDubinsBoundIsALowerBound)
+{
+    using kinosteer::SteeringNeighborBound;
+    const std::uint64_t seed = kinosteer::test::seed(1812);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    // fastAtan2 against std::atan2 on a dense set of directions and magnitudes.
+    double worst = 0.0;
+    const int directions = static_cast<int>(kinosteer::test::scaled(2000000));
+    for (int i = 0; i < directions; ++i)
+    {
+        const double a = -kinosteer::kPi + 2.0 * kinosteer::kPi * (i + 0.5) / directions;
+        const double r = std::exp(8.0 * u(rng));
+        const double y = r * std::sin(a), x = r * std::cos(a);
+        worst = std::max(worst, std::fabs(SteeringNeighborBound::fastAtan2(y, x) - std::atan2(y, x)));
+    }
+    EXPECT_LT(worst, 0.1 * SteeringNeighborBound::kAtanError) << "seed " << seed;
+    EXPECT_EQ(SteeringNeighborBound::fastAtan2(0.0, 0.0), 0.0);
+
+    std::size_t cases = 0, tight = 0;
+    for (double rho : {0.05, 1.0, 2.5, 40.0})
+    {
+        auto space = se2(std::make_shared<kinosteer::DubinsStateSpace>(rho));
+        const SteeringNeighborBound bound = SteeringNeighborBound::of(*space);
+        ASSERT_TRUE(bound.forwardOnly);
+        ob::ScopedState<ob::SE2StateSpace> a(space), b(space);
+        const std::size_t n = kinosteer::test::scaled(400000);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            const double scale = (i % 3 == 0 ? 0.5 : (i % 3 == 1 ? 3.0 : 10.0)) * rho;
+            a->setXY(10.0 * u(rng), 10.0 * u(rng));
+            a->setYaw(kinosteer::kPi * u(rng));
+            const int shape = static_cast<int>(i % 5);
+            if (shape == 0 || shape == 1)
+            {
+                // b on (or 1e-9 ρ off) a turning circle of a (shape 0) or, seen from b, a on
+                // one of b̄'s (shape 1: built from b's side by swapping afterwards).
+                const double side = u(rng) < 0.0 ? -1.0 : 1.0, phi = kinosteer::kPi * u(rng);
+                const double off = (i % 7 == 0 ? 0.0 : 1e-9 * u(rng)) * rho;
+                const double cx = -side * std::sin(a->getYaw()) * rho, cy = side * std::cos(a->getYaw()) * rho;
+                b->setXY(a->getX() + cx + (rho + off) * std::cos(phi), a->getY() + cy + (rho + off) * std::sin(phi));
+                b->setYaw(kinosteer::kPi * u(rng));
+                if (shape == 1)
+                {
+                    // Swap the roles: a becomes the end, turned by π.
+                    const double ax = a->getX(), ay = a->getY(), ya = a->getYaw();
+                    a->setXY(b->getX(), b->getY());
+                    a->setYaw(kinosteer::wrapPi(b->getYaw() + kinosteer::kPi));
+                    b->setXY(ax, ay);
+                    b->setYaw(kinosteer::wrapPi(ya + kinosteer::kPi));
+                }
+            }
+            else if (shape == 2)
+            {
+                // Straight ahead or behind, a heading turned by a small or a half turn.
+                const double t = scale * u(rng);
+                b->setXY(a->getX() + t * std::cos(a->getYaw()), a->getY() + t * std::sin(a->getYaw()));
+                b->setYaw(kinosteer::wrapPi(a->getYaw() + (i % 2 == 0 ? 1e-6 * u(rng) : kinosteer::kPi)));
+            }
+            else
+            {
+                b->setXY(a->getX() + scale * u(rng), a->getY() + scale * u(rng));
+                b->setYaw(kinosteer::kPi * u(rng));
+            }
+            const auto fa = bound.features(a.get()), fb = bound.features(b.get());
+            const double sym = bound(fa, fb);
+            const double lb = bound.directed(fa, fb, sym);
+            const double d = space->distance(a.get(), b.get());
+            ++cases;
+            ASSERT_LE(lb, d) << "rho " << rho << " a (" << a->getX() << ", " << a->getY() << ", " << a->getYaw()
+                             << ") b (" << b->getX() << ", " << b->getY() << ", " << b->getYaw() << ") shape " << shape
+                             << " seed " << seed;
+            ASSERT_GE(lb, sym);
+            // A bound computed only up to a threshold is a bound too, and decides the same.
+            const double cut = d * (0.5 + 0.5 * (u(rng) + 1.0));
+            const double partial = bound.directed(fa, fb, sym, cut);
+            ASSERT_LE(partial, lb);
+            ASSERT_EQ(partial > cut, lb > cut);
+            tight += lb > sym ? 1 : 0;
+        }
+    }
+    // The point of the bound: it is above the symmetric one for many pairs.
+    EXPECT_GT(tight, cases / 4) << tight << " of " << cases;
 }
 
 // OMPL's tests/datastructures/nearestneighbors.cpp pattern: every element is its own nearest

@@ -35,6 +35,13 @@
 ///   b's frame (y_b), so the bound is max(‖Δp‖, ρ|Δθ|, f(|y_a|), f(|y_b|)) and symmetric.
 ///   Symmetric Dubins is the minimum of two such lengths, so the same bound holds for it; the
 ///   bound is symmetric, so it serves both argument orders of the asymmetric Dubins cost.
+///   Forward-only Dubins a → b also has the direction-aware point-reach bound
+///   (SteeringNeighborBound::directed): the path reaches b's position from a, and run
+///   backwards it reaches a's position from b turned by π; each is at least the shortest
+///   forward path of curvature ≤ 1/ρ from a pose to a point, an arc and a tangent outside the
+///   turning discs (Bui et al. 1994). It is about πρ for points behind. The container uses it
+///   once exact values have shown that the distance function is d(element → query) (a value
+///   below the reversed bound), and never for other orders.
 ///   Weighted Reeds–Shepp, L_f + w_rev·L_r + w_cusp·n ≥ min(1, w_rev)·(L_f + L_r): the same
 ///   bounds times min(1, w_rev) (a cusp cost only adds; the minimum over the candidate words
 ///   is the minimum of costs that each satisfy the bound).
@@ -52,17 +59,23 @@
 /// the velocity for the double integrator), rebuilt when the element count doubles or an
 /// element falls outside it. A query visits cells in rings of growing Chebyshev distance
 /// around its own cell; a ring whose nearest point is farther than the current k-th best
-/// (or the radius) divided by the bound's coordinate scale ends the search, and inside a
-/// cell an element is solved only when its full bound (position and heading) does not
-/// exceed the k-th best. Results are sorted by distance (reportsSortedResults() is true).
+/// (or the radius) divided by the bound's coordinate scale ends the search, and an element
+/// is solved only when its full bound (position, heading, lateral offsets; the directed
+/// bound for forward-only Dubins) does not exceed the k-th best. nearest and nearestK solve
+/// in close to increasing order of the bound (search() has the steps), so few elements are
+/// solved beyond those whose bound is below the final k-th distance; every element returned
+/// is solved, so a query costs at least k solves. Results are sorted by distance
+/// (reportsSortedResults() is true).
 ///
 /// **Safety net.** Every exact value is compared with its bound: if the distance function
 /// ever returns less than the bound (a planner whose distance is not the space's), the
 /// container warns once and scans linearly from then on.
 ///
 /// **Thread safety**, as OMPL documents for NearestNeighborsGNAT: queries (nearest,
-/// nearestK, nearestR, size, list) are const, use only local storage and may run
-/// concurrently with each other; add, remove, clear and the setters need exclusive access.
+/// nearestK, nearestR, size, list) are const, use only local and thread-local scratch storage
+/// (and atomics for the counters and the learnt argument order) and may run concurrently with
+/// each other; add, remove, clear and the setters need exclusive access. A distance function
+/// must not query the same container from inside a query on the same thread.
 
 #include <ompl/base/StateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -111,6 +124,8 @@ namespace kinosteer
         double lateralRadius{0};    ///< ρ of the lateral-offset bound (cars; 0: not used)
         double lateralScale{0};     ///< cost per metre of the lateral bound f (min(1, w_rev) or 1)
         double absoluteSlack{0};    ///< subtracted from every bound, cost units
+        /// The cost is the forward-only Dubins length a → b: directed() refines the bound.
+        bool forwardOnly{false};
         std::string description;    ///< what the bound is, for logs and messages
         /// The informed model whose coordinates q are used (non-planar spaces).
         std::shared_ptr<const InformedBoundModel> model;
@@ -135,7 +150,9 @@ namespace kinosteer
                 b.lateralRadius = d->turningRadius();
                 b.lateralScale = 1.0;
                 b.absoluteSlack = kAbsoluteSlack * d->turningRadius();
-                b.description = "Dubins: max(|dp|, rho |dtheta|, lateral offsets)";
+                b.forwardOnly = !d->isSymmetric();
+                b.description = b.forwardOnly ? "Dubins: max(|dp|, rho |dtheta|, lateral offsets, point reach)"
+                                              : "Dubins: max(|dp|, rho |dtheta|, lateral offsets)";
                 return b;
             }
             if (const auto *rs = dynamic_cast<const ReedsSheppStateSpace *>(&space))
@@ -212,6 +229,97 @@ namespace kinosteer
                 lb = std::max(lb, lateralScale * lateralLength(std::max(ya, yb)));
             }
             return shrink(lb);
+        }
+
+        /// A lower bound of the forward-only Dubins length a → b, at least @p symmetricBound
+        /// (operator()(a, b)): max(symmetricBound, R(a, p_b), R(b̄, p_a)). R(s, p) is the least
+        /// length of a forward path of curvature ≤ 1/ρ from pose s to the point p, whatever its
+        /// final heading (pointReach); the path a → b reaches p_b, and run backwards from b it
+        /// is a forward path from b̄ = (p_b, θ_b + π) that reaches p_a. Only for forwardOnly
+        /// bounds. Terms are computed while the bound is not above @p enough (a caller that
+        /// only compares with a limit passes it; the result is then a valid, smaller bound).
+        double directed(const Features &a, const Features &b, double symmetricBound,
+                        double enough = std::numeric_limits<double>::infinity()) const
+        {
+            const double dx = b.q[0] - a.q[0], dy = b.q[1] - a.q[1];
+            double lb = symmetricBound;
+            if (lb > enough)
+                return lb;
+            // p_a in b̄'s frame (b's frame turned by π), then p_b in a's frame.
+            lb = std::max(lb, shrink(pointReach(b.cosTheta * dx + b.sinTheta * dy, -b.sinTheta * dx + b.cosTheta * dy, enough)));
+            if (lb > enough)
+                return lb;
+            return std::max(lb, shrink(pointReach(a.cosTheta * dx + a.sinTheta * dy, -a.sinTheta * dx + a.cosTheta * dy, enough)));
+        }
+
+        /// R: the least length of a forward path with curvature ≤ 1/ρ (ρ = lateralRadius)
+        /// from the origin, heading +x, to the point (x, y), whatever the final heading; or a
+        /// lower bound of it. Outside both turning discs (centres (0, ±ρ)) the shortest such
+        /// path is an arc and a tangent segment, CS (Bui, Souères, Boissonnat and Laumond 1994,
+        /// "Shortest path synthesis for Dubins non-holonomic robot"): R = min over the two turn
+        /// directions of ρα + √(d² − ρ²), d the distance from the circle's centre and α the arc
+        /// to the tangent point (α from fastAtan2, less its error). Inside a disc (a CC path
+        /// there) it returns 0: the caller's other bounds hold. The turn away from the point
+        /// is evaluated only when the turn towards it exceeds a finite @p enough (else R ≤ enough,
+        /// and 0 is returned).
+        double pointReach(double x, double y, double enough = std::numeric_limits<double>::infinity()) const
+        {
+            const double ay = std::fabs(y);  // mirror: the point on the left (the turn towards it)
+            const double toward = arcTangentLength(x, ay - lateralRadius);
+            if (toward < 0.0)
+                return 0.0;
+            // R ≤ toward ≤ enough: R cannot decide anything, and 0 is a bound too.
+            if (!(toward > enough) && enough < std::numeric_limits<double>::infinity())
+                return 0.0;
+            // Turning away: the right circle, centre (0, −ρ), seen mirrored (y ↦ −y).
+            const double away = arcTangentLength(x, -ay - lateralRadius);
+            return away < 0.0 ? toward : std::min(toward, away);
+        }
+
+        /// A lower bound of ρα + √(d² − ρ²) of the left-turn CS path from the origin (heading
+        /// +x) to the point whose offset from the left circle's centre (0, ρ) is (cx, cy); −1
+        /// inside the circle.
+        double arcTangentLength(double cx, double cy) const
+        {
+            const double rho = lateralRadius;
+            const double d2 = cx * cx + cy * cy;
+            if (!(d2 >= rho * rho))
+                return -1.0;
+            const double t = std::sqrt(d2 - rho * rho);
+            // The tangent point's angle on the circle is angle(c) − atan2(t, ρ); the start point
+            // is at −π/2 and the car turns counter-clockwise: α = angle(i·c·(ρ − i t)) mod 2π.
+            const double re = cx * rho + cy * t, im = cy * rho - cx * t;  // c·(ρ − i t)
+            const double a = fastAtan2(re, -im);                          // times i
+            // The least α in [0, 2π) within kAtanError of a: near 0 from below it may be just
+            // above 0 (then 0, not ~2π).
+            double alpha;
+            if (a >= 0.0)
+                alpha = std::max(0.0, a - kAtanError);
+            else
+                alpha = a + kAtanError >= 0.0 ? 0.0 : a + 2.0 * kPi - kAtanError;
+            return rho * alpha + t;
+        }
+
+        /// Largest error of fastAtan2, rad (its polynomial's error is below 1e-5; the test
+        /// checks it against std::atan2 with a margin).
+        static constexpr double kAtanError = 1e-4;
+
+        /// atan2(y, x) in [−π, π] to within kAtanError: a degree-11 odd minimax polynomial of
+        /// atan on [−1, 1] with octant reduction (no libm call).
+        static double fastAtan2(double y, double x)
+        {
+            const double ax = std::fabs(x), ay = std::fabs(y);
+            const double mx = std::max(ax, ay), mn = std::min(ax, ay);
+            if (!(mx > 0.0))
+                return 0.0;
+            const double z = mn / mx, z2 = z * z;
+            double r = z * (0.99997726 + z2 * (-0.33262347 + z2 * (0.19354346 + z2 * (-0.11643287 +
+                                                                                     z2 * (0.05265332 + z2 * (-0.01172120))))));
+            if (ay > ax)
+                r = 0.5 * kPi - r;
+            if (x < 0.0)
+                r = kPi - r;
+            return y < 0.0 ? -r : r;
         }
 
         /// The least length of a path of curvature ≤ 1/ρ whose end is @p y metres off the
@@ -336,6 +444,13 @@ namespace kinosteer
         /// Whether queries prune (a bound, a state function, and no bound violation seen).
         bool prunes() const { return bound_.valid && static_cast<bool>(stateOf_) && !violated_.load(); }
 
+        /// Whether queries use the directed bound of a forward-only Dubins cost: once exact values
+        /// have shown that the distance function is d(element → query).
+        bool usesDirectedBound() const
+        {
+            return prunes() && bound_.forwardOnly && order_.load(std::memory_order_relaxed) == kOrderForward;
+        }
+
         /// Exact distance evaluations of all queries so far (diagnostics).
         std::uint64_t distanceEvaluations() const { return evaluations_.load(std::memory_order_relaxed); }
         /// Elements all queries so far considered (evaluated or pruned; diagnostics).
@@ -345,6 +460,7 @@ namespace kinosteer
         {
             ompl::NearestNeighbors<T>::setDistanceFunction(distFun);
             violated_.store(false);
+            order_.store(kOrderUnknown);
         }
 
         bool reportsSortedResults() const override { return true; }
@@ -535,100 +651,256 @@ namespace kinosteer
         {
             std::size_t k;
             double radius;
+            /// A max-heap on (distance, index) while the search runs; sorted by finish().
             std::vector<std::pair<double, std::size_t>> &out;
 
             /// The value a candidate must not exceed to matter.
-            double limit() const { return out.size() < k ? radius : std::min(radius, out.back().first); }
+            double limit() const { return out.size() < k ? radius : std::min(radius, out.front().first); }
 
             void offer(double d, std::size_t i)
             {
-                if (d > radius || (out.size() >= k && !(d < out.back().first)))
+                if (d > radius)
                     return;
-                auto pos = std::upper_bound(out.begin(), out.end(), std::make_pair(d, i),
-                                            [](const auto &a, const auto &b) { return a.first < b.first; });
-                out.insert(pos, std::make_pair(d, i));
-                if (out.size() > k)
-                    out.pop_back();
+                if (out.size() < k)
+                {
+                    out.emplace_back(d, i);
+                    std::push_heap(out.begin(), out.end());
+                }
+                else if (d < out.front().first)
+                {
+                    std::pop_heap(out.begin(), out.end());
+                    out.back() = std::make_pair(d, i);
+                    std::push_heap(out.begin(), out.end());
+                }
             }
+
+            /// Sorts the result by distance (then index).
+            void finish() { std::sort_heap(out.begin(), out.end()); }
         };
 
+        /// The linear scan (no index, or after a bound violation).
+        void scan(const T &data, Best &best, std::uint64_t &evaluations, std::uint64_t &considered) const
+        {
+            const auto &dist = ompl::NearestNeighbors<T>::distFun_;
+            for (std::size_t i = 0; i < items_.size(); ++i)
+                best.offer(dist(items_[i].data, data), i);
+            evaluations += items_.size();
+            considered += items_.size();
+        }
+
+        /// A candidate of a search: its lower bound and index.
+        struct Candidate
+        {
+            double key;
+            std::uint32_t index;
+        };
+
+        /// Visits grid cells in rings of growing Chebyshev distance around the query's cell (the
+        /// cells of ring r lie at least (r − 1)·cell from the query, so a ring beyond the k-th
+        /// best distance or the radius, in units of the bound's coordinate scale, ends the
+        /// search), and solves an element only when its bound does not exceed the current k-th
+        /// best distance. For nearest / nearestK the order is close to best-first at little
+        /// cost: (1) rings are read until they hold k elements, (2) the k of smallest bound
+        /// are solved, which gives a k-th distance, (3) the rings within that distance are
+        /// read one by one, keeping the elements whose bound is below it; before each ring,
+        /// the kept elements whose bound is below every element of that ring are solved in
+        /// increasing order of the bound (the k-th distance shrinks), and (4) the rest are
+        /// solved in that order while the bound stays below the k-th distance.
+        /// A radius query solves every element whose bound is within the radius, ring by
+        /// ring. With a forward-only Dubins cost whose argument order is known, the directed
+        /// bound replaces the symmetric one.
         void search(const T &data, std::size_t k, double radius, std::vector<std::pair<double, std::size_t>> &out) const
         {
             out.clear();
+            out.reserve(std::min(k, items_.size()) + 1);
             Best best{k, radius, out};
             const auto &dist = ompl::NearestNeighbors<T>::distFun_;
             std::uint64_t evaluations = 0, considered = 0;
-            const bool prune = indexed() && nx_ > 0;
-            if (!prune)
+            if (!(indexed() && nx_ > 0))
             {
-                for (std::size_t i = 0; i < items_.size(); ++i)
-                    best.offer(dist(items_[i].data, data), i);
-                evaluations = considered = items_.size();
+                scan(data, best, evaluations, considered);
+                best.finish();
+                count(evaluations, considered);
+                return;
+            }
+            const SteeringNeighborBound::Features fq = bound_.features(stateOf_(data));
+            // The directed bound is used once an exact value has shown the distance function's
+            // argument order (see noteOrder).
+            const int order = order_.load(std::memory_order_relaxed);
+            const bool directed = bound_.forwardOnly && order == kOrderForward;
+            const bool watchOrder = bound_.forwardOnly && order == kOrderUnknown;
+            bool ok = true;
+            bool lazy = false;  // candidates are keyed by the symmetric bound (step 3 below)
+            // The query's cell (its projection onto the grid box: projecting onto a convex set
+            // does not increase distances to points inside it).
+            const long cx = static_cast<long>(cellIndex(fq.q[0], 0, nx_)), cy = static_cast<long>(cellIndex(fq.q[1], 1, ny_));
+            const long nx = static_cast<long>(nx_), ny = static_cast<long>(ny_);
+            const long rings = std::max({cx, nx - 1 - cx, cy, ny - 1 - cy});
+            // The least bound of the elements in rings ≥ r.
+            const auto ringBound = [&](long r) {
+                return r > rings ? std::numeric_limits<double>::infinity()
+                                 : (r <= 1 ? 0.0 : bound_.shrink(bound_.coordinateScale * static_cast<double>(r - 1) * cell_));
+            };
+            // Calls f(i) for every element of ring r.
+            const auto forRing = [&](long r, auto &&f) {
+                const auto cell = [&](long x, long y) {
+                    if (x < 0 || y < 0 || x >= nx || y >= ny)
+                        return;
+                    for (std::uint32_t i : cells_[static_cast<std::size_t>(x + nx * y)])
+                        f(i);
+                };
+                const long x0 = cx - r, x1 = cx + r, y0 = cy - r, y1 = cy + r;
+                // Its top and bottom rows, then its side columns.
+                for (long x = x0; x <= x1; ++x)
+                {
+                    cell(x, y0);
+                    if (y1 != y0)
+                        cell(x, y1);
+                }
+                for (long y = y0 + 1; y < y1; ++y)
+                {
+                    cell(x0, y);
+                    if (x1 != x0)
+                        cell(x1, y);
+                }
+            };
+            // The bound of element i if it does not exceed @p limit, else +inf; the directed one
+            // is computed in full, or (@p decideOnly) only as far as it decides that.
+            const auto boundOf = [&](std::uint32_t i, double limit, bool decideOnly) {
+                ++considered;
+                const double lb = bound_(items_[i].f, fq);
+                if (lb > limit)
+                    return std::numeric_limits<double>::infinity();
+                if (!directed)
+                    return lb;
+                const double dlb = bound_.directed(items_[i].f, fq, lb, decideOnly ? limit : std::numeric_limits<double>::infinity());
+                return dlb > limit ? std::numeric_limits<double>::infinity() : dlb;
+            };
+            // Solves element i, whose bound is @p lb.
+            const auto solve = [&](std::uint32_t i, double lb) {
+                if (directed && lazy)
+                {
+                    // Keyed by the symmetric bound: the directed one may still rule it out.
+                    lb = bound_.directed(items_[i].f, fq, lb, best.limit());
+                    if (lb > best.limit())
+                        return;
+                }
+                const double d = dist(items_[i].data, data);
+                ++evaluations;
+                if (d < lb)
+                {
+                    ok = false;  // not a lower bound of this distance function
+                    return;
+                }
+                if (watchOrder)
+                    noteOrder(items_[i].f, fq, d);
+                best.offer(d, i);
+            };
+            long r = 0;
+            if (radius < std::numeric_limits<double>::infinity() || k >= items_.size())
+            {
+                for (; r <= rings && ok && !(ringBound(r) > best.limit()); ++r)
+                    forRing(r, [&](std::uint32_t i) {
+                        if (!ok)
+                            return;
+                        const double lb = boundOf(i, best.limit(), true);
+                        if (lb < std::numeric_limits<double>::infinity())
+                            solve(i, lb);
+                    });
             }
             else
             {
-                const SteeringNeighborBound::Features fq = bound_.features(stateOf_(data));
-                bool ok = true;
-                // The query's cell (its projection onto the grid box: projecting onto a convex
-                // set does not increase distances to points inside it).
-                const std::size_t cx = cellIndex(fq.q[0], 0, nx_), cy = cellIndex(fq.q[1], 1, ny_);
-                const std::size_t rings = std::max(nx_, ny_);
-                for (std::size_t r = 0; r <= rings && ok; ++r)
+                thread_local std::vector<Candidate> candidates;
+                candidates.clear();
+                const auto byKey = [](const Candidate &x, const Candidate &y) { return x.key < y.key; };
+                // (1) Rings until they hold k elements; their bounds in full.
+                for (; r <= rings && candidates.size() < k; ++r)
+                    forRing(r, [&](std::uint32_t i) {
+                        candidates.push_back(Candidate{boundOf(i, std::numeric_limits<double>::infinity(), false), i});
+                    });
+                // (2) The k of smallest bound.
+                const std::size_t seeded = std::min(k, candidates.size());
+                if (seeded > 0)
+                    std::nth_element(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(seeded) - 1,
+                                 candidates.end(), byKey);
+                for (std::size_t j = 0; j < seeded && ok; ++j)
+                    solve(candidates[j].index, candidates[j].key);
+                candidates.erase(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(seeded));
+                lazy = true;
+                // (3) The rest of the rings within the k-th distance, ring by ring: before a
+                // ring is read, the candidates whose bound is below every element of it are
+                // solved (in increasing order of the bound), which shrinks the k-th distance.
+                const auto keep = [&](double limit) {
+                    candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                                    [&](const Candidate &c) { return c.key > limit; }),
+                                     candidates.end());
+                };
+                // candidates[0, sorted) is in increasing order of the key; the rest is appended.
+                std::size_t sorted = 0;
+                const auto solveBelow = [&](double below) {
+                    const auto mid = candidates.begin() + static_cast<std::ptrdiff_t>(sorted);
+                    std::sort(mid, candidates.end(), byKey);
+                    std::inplace_merge(candidates.begin(), mid, candidates.end(), byKey);
+                    std::size_t j = 0;
+                    for (; j < candidates.size() && ok && !(candidates[j].key > below) && !(candidates[j].key > best.limit()); ++j)
+                        solve(candidates[j].index, candidates[j].key);
+                    candidates.erase(candidates.begin(), candidates.begin() + static_cast<std::ptrdiff_t>(j));
+                    keep(best.limit());
+                    sorted = candidates.size();
+                };
+                keep(best.limit());
+                for (; r <= rings && ok && !(ringBound(r) > best.limit()); ++r)
                 {
-                    // Every point of a cell at Chebyshev index distance r ≥ 1 from the query's
-                    // cell lies at least (r − 1)·cell_ from the (projected) query.
-                    if (r >= 1 && bound_.shrink(bound_.coordinateScale * static_cast<double>(r - 1) * cell_) > best.limit())
+                    solveBelow(ringBound(r));
+                    if (!ok || ringBound(r) > best.limit())
                         break;
-                    const long x0 = static_cast<long>(cx) - static_cast<long>(r), x1 = static_cast<long>(cx + r);
-                    const long y0 = static_cast<long>(cy) - static_cast<long>(r), y1 = static_cast<long>(cy + r);
-                    auto visit = [&](long x, long y) {
-                        if (!ok || x < 0 || y < 0 || x >= static_cast<long>(nx_) || y >= static_cast<long>(ny_))
-                            return;
-                        for (std::uint32_t i : cells_[static_cast<std::size_t>(x) + nx_ * static_cast<std::size_t>(y)])
-                        {
-                            ++considered;
-                            const double lb = bound_(items_[i].f, fq);
-                            if (lb > best.limit())
-                                continue;
-                            const double d = dist(items_[i].data, data);
-                            ++evaluations;
-                            if (d < lb)
-                            {
-                                ok = false;  // not a lower bound of this distance function
-                                return;
-                            }
-                            best.offer(d, i);
-                        }
-                    };
-                    // The cells of the ring: its top and bottom rows, then its side columns.
-                    for (long x = x0; x <= x1; ++x)
-                    {
-                        visit(x, y0);
-                        if (y1 != y0)
-                            visit(x, y1);
-                    }
-                    for (long y = y0 + 1; y < y1; ++y)
-                    {
-                        visit(x0, y);
-                        if (x1 != x0)
-                            visit(x1, y);
-                    }
+                    const double limit = best.limit();
+                    forRing(r, [&](std::uint32_t i) {
+                        // The symmetric bound only: solve() applies the directed one if the
+                        // candidate is reached.
+                        ++considered;
+                        const double lb = bound_(items_[i].f, fq);
+                        if (!(lb > limit))
+                            candidates.push_back(Candidate{lb, i});
+                    });
                 }
-                if (!ok)
-                {
-                    if (!violated_.exchange(true))
-                        OMPL_WARN("SteeringNearestNeighbors: the distance function returned less than the steering "
-                                  "bound (%s); scanning linearly from now on",
-                                  bound_.description.c_str());
-                    out.clear();
-                    for (std::size_t i = 0; i < items_.size(); ++i)
-                        best.offer(dist(items_[i].data, data), i);
-                    evaluations += items_.size();
-                    considered += items_.size();
-                }
+                // (4) The rest in increasing order of the bound.
+                if (ok)
+                    solveBelow(std::numeric_limits<double>::infinity());
             }
+            if (!ok)
+            {
+                if (!violated_.exchange(true))
+                    OMPL_WARN("SteeringNearestNeighbors: the distance function returned less than the steering "
+                              "bound (%s); scanning linearly from now on",
+                              bound_.description.c_str());
+                out.clear();
+                scan(data, best, evaluations, considered);
+            }
+            best.finish();
+            count(evaluations, considered);
+        }
+
+        void count(std::uint64_t evaluations, std::uint64_t considered) const
+        {
             evaluations_.fetch_add(evaluations, std::memory_order_relaxed);
             considered_.fetch_add(considered, std::memory_order_relaxed);
+        }
+
+        /// Argument order of a forward-only Dubins distance function, learnt from its values:
+        /// unknown until a value d(item, query) is below the directed bound of query → item (so
+        /// the function is not the reversed one), or below the directed bound of item → query
+        /// (so it is not the forward one: the symmetric bound, which holds for both, stays).
+        static constexpr int kOrderUnknown = 0, kOrderForward = 1, kOrderOther = 2;
+
+        /// Learns the order from exact value @p d of item @p a → query @p b.
+        void noteOrder(const SteeringNeighborBound::Features &a, const SteeringNeighborBound::Features &b, double d) const
+        {
+            int unknown = kOrderUnknown;
+            if (d < bound_.directed(a, b, 0.0))
+                order_.store(kOrderOther, std::memory_order_relaxed);
+            else if (d < bound_.directed(b, a, 0.0))
+                order_.compare_exchange_strong(unknown, kOrderForward, std::memory_order_relaxed);
         }
 
         ompl::base::StateSpacePtr space_;
@@ -642,6 +914,7 @@ namespace kinosteer
         std::size_t builtSize_{0};
         bool warnedNoSpace_{false};
         mutable std::atomic<bool> violated_{false};
+        mutable std::atomic<int> order_{kOrderUnknown};
         mutable std::atomic<std::uint64_t> evaluations_{0};
         mutable std::atomic<std::uint64_t> considered_{0};
     };
