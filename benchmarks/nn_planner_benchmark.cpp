@@ -241,6 +241,9 @@ namespace
         /// Ours only: exact solves per nearest() and per nearestK() call, and nearestK's mean k.
         std::array<double, 3> solves{{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
                                       std::numeric_limits<double>::quiet_NaN()}};
+        /// States in the planner's structure when it stopped (RRT, RRT*: the tree; PRM*: the
+        /// roadmap; NaN for BIT*): with an approximate structure fewer samples become states.
+        double states{std::numeric_limits<double>::quiet_NaN()};
         /// The run's process ended abnormally (Debian's OMPL aborts on its own Dubins
         /// assertions); it counts as unsolved with no iterations.
         bool crashed{false};
@@ -273,6 +276,7 @@ namespace
         ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
         std::function<double()> iterations;
+        std::function<double()> states = [] { return std::numeric_limits<double>::quiet_NaN(); };
         std::function<std::array<double, 3>()> solves = [] {
             const double nan = std::numeric_limits<double>::quiet_NaN();
             return std::array<double, 3>{{nan, nan, nan}};
@@ -283,6 +287,7 @@ namespace
         {
             auto q = std::make_shared<Instrumented<og::RRTstar>>(si, oursNN);
             solves = [q] { return q->solves(); };
+            states = [q] { return q->treeSize(); };
             iterations = [q] { return static_cast<double>(q->numIterations()); };
             nnNs = &q->nnNanoseconds;
             p = q;
@@ -293,6 +298,7 @@ namespace
             solves = [q] { return q->solves(); };
             // RRT has no iteration counter: its tree size (states added).
             iterations = [q] { return q->treeSize(); };
+            states = [q] { return q->treeSize(); };
             nnNs = &q->nnNanoseconds;
             p = q;
         }
@@ -301,6 +307,7 @@ namespace
             auto q = std::make_shared<Instrumented<og::PRMstar>>(si, oursNN);
             solves = [q] { return q->solves(); };
             iterations = [q] { return static_cast<double>(q->milestoneCount()); };
+            states = [q] { return static_cast<double>(q->milestoneCount()); };
             nnNs = &q->nnNanoseconds;
             p = q;
         }
@@ -344,6 +351,7 @@ namespace
         r.solvedExactly = status == ob::PlannerStatus::EXACT_SOLUTION;
         sampler.join();
         r.solves = solves();
+        r.states = states();
         if (nnNs != nullptr)
             r.nnShare = static_cast<double>(nnNs->load()) * 1e-9 / elapsed;
         return r;
@@ -353,8 +361,9 @@ namespace
     RunResult run(const ParkingLot &lot, bool parking, Car car, const std::string &planner, NnVariant variant,
                   std::uint32_t seed, const std::vector<double> &times)
     {
-        // The result as doubles: per time (iterations, cost), then share, solved, 3 solve figures.
-        const std::size_t n = 2 * times.size() + 5;
+        // The result as doubles: per time (iterations, cost), then share, solved, 3 solve
+        // figures, states.
+        const std::size_t n = 2 * times.size() + 6;
         int fds[2];
         if (pipe(fds) != 0)
             throw std::runtime_error("nn_planner_benchmark: pipe failed");
@@ -375,6 +384,7 @@ namespace
             out.push_back(r.nnShare);
             out.push_back(r.solvedExactly ? 1.0 : 0.0);
             out.insert(out.end(), r.solves.begin(), r.solves.end());
+            out.push_back(r.states);
             const char *p = reinterpret_cast<const char *>(out.data());
             std::size_t left = out.size() * sizeof(double);
             while (left > 0)
@@ -421,6 +431,7 @@ namespace
         r.solvedExactly = in[2 * times.size() + 1] != 0.0;
         for (std::size_t j = 0; j < 3; ++j)
             r.solves[j] = in[2 * times.size() + 2 + j];
+        r.states = in[2 * times.size() + 5];
         return r;
     }
 }  // namespace
@@ -478,7 +489,7 @@ int main(int argc, char **argv)
     }
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);  // RRT* warns about the asymmetric Dubins distance
     std::printf("| world | car | planner | variant | t (s) | median iterations | ratio | median cost | cost ratio | "
-                "solved | NN share | solves/nearest | solves/nearestK (k) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+                "solved | NN share | solves/nearest | solves/nearestK (k) | states (end) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (const std::string &world : worlds)
     {
         const bool parking = world == "parking";
@@ -508,7 +519,7 @@ int main(int argc, char **argv)
                     double baseIt = 0, baseCost = 0;
                     for (NnVariant v : variants)
                     {
-                        std::vector<double> it, cost, share, solves1, solvesK, meanK;
+                        std::vector<double> it, cost, share, solves1, solvesK, meanK, states;
                         int solved = 0, crashed = 0;
                         for (const RunResult &r : results[v])
                         {
@@ -518,6 +529,7 @@ int main(int argc, char **argv)
                             solves1.push_back(r.solves[0]);
                             solvesK.push_back(r.solves[1]);
                             meanK.push_back(r.solves[2]);
+                            states.push_back(r.states);
                             solved += std::isfinite(r.at[t].cost) ? 1 : 0;
                             crashed += r.crashed ? 1 : 0;
                         }
@@ -535,13 +547,22 @@ int main(int argc, char **argv)
                                       std::isfinite(sk) && std::isfinite(mk) ? formatSolvesK(sk, mk).c_str() : "–");
                         const std::string solvedText = std::to_string(solved) + "/" + std::to_string(runs) +
                                                        (crashed > 0 ? " (" + std::to_string(crashed) + " crashed)" : "");
-                        std::printf("| %s | %s | %s | %s | %g | %.0f | %.2f | %.3f | %.3f | %s | %s | %s |\n", world.c_str(),
-                                    name(car), planner.c_str(), name(v), times[t], mi, mi / baseIt, mc, mc / baseCost,
+                        const double ms = median(states);
+                        const std::string statesText = std::isfinite(ms) ? std::to_string(std::lround(ms)) : "–";
+                        const auto fixed3 = [](double x) {
+                            char b[32] = "–";
+                            if (std::isfinite(x))
+                                std::snprintf(b, sizeof b, "%.3f", x);
+                            return std::string(b);
+                        };
+                        std::printf("| %s | %s | %s | %s | %g | %.0f | %.2f | %s | %s | %s | %s | %s | %s |\n", world.c_str(),
+                                    name(car), planner.c_str(), name(v), times[t], mi, mi / baseIt, fixed3(mc).c_str(),
+                                    fixed3(mc / baseCost).c_str(),
                                     solvedText.c_str(),
                                     planner == "bitstar" ? "n/a"
                                                          : (std::to_string(static_cast<int>(std::lround(100 * median(share)))) + " %")
                                                                .c_str(),
-                                    solveText);
+                                    solveText, statesText.c_str());
                         std::fflush(stdout);
                     }
                 }

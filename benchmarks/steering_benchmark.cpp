@@ -15,6 +15,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "kinosteer/ompl/DubinsStateSpace.h"
@@ -59,14 +60,19 @@ namespace
         }
     };
 
+    /// @p memo: keep Kinosteer's distance memo on. The rows time the solver, and their pairs
+    /// repeat every 4096 calls, so the memo is off except in the `memo_miss` rows.
     template <class Space>
-    ob::StateSpacePtr makeSpace()
+    ob::StateSpacePtr makeSpace(bool memo = false)
     {
         auto s = std::make_shared<Space>(1.0);
         ob::RealVectorBounds bounds(2);
         bounds.setLow(-kHalfWidth);
         bounds.setHigh(kHalfWidth);
         s->setBounds(bounds);
+        if constexpr (std::is_base_of_v<kinosteer::DubinsStateSpace, Space> ||
+                      std::is_base_of_v<kinosteer::ReedsSheppStateSpace, Space>)
+            s->setDistanceMemo(memo);
         return s;
     }
 
@@ -79,6 +85,41 @@ namespace
         {
             benchmark::DoNotOptimize(pairs.space->distance(pairs.a[i], pairs.b[i]));
             i = (i + 1) & (kPairs - 1);
+        }
+        state.SetItemsProcessed(state.iterations());
+    }
+
+    /// distance() with the memo on and a key it has never seen (one coordinate nudged by
+    /// 1e-9 m each call): the memo's cost on a miss, beside the `kinosteer` row.
+    template <class Space>
+    void DistanceMemoMiss(benchmark::State &state)
+    {
+        Pairs pairs(makeSpace<Space>(true));
+        std::size_t i = 0;
+        double nudge = 1e-9;
+        for (auto _ : state)
+        {
+            auto *se2 = pairs.a[i]->template as<ob::SE2StateSpace::StateType>();
+            se2->setX(se2->getX() + nudge);
+            benchmark::DoNotOptimize(pairs.space->distance(pairs.a[i], pairs.b[i]));
+            i = (i + 1) & (kPairs - 1);
+            if (i == 0)
+                nudge = -nudge;
+        }
+        state.SetItemsProcessed(state.iterations());
+    }
+
+    /// distance() with the memo on, asked again the pair it was just asked (what RRT* does
+    /// for each of its k neighbours): the memo's cost on a hit.
+    template <class Space>
+    void DistanceMemoHit(benchmark::State &state)
+    {
+        Pairs pairs(makeSpace<Space>(true));
+        std::size_t i = 0;
+        for (auto _ : state)
+        {
+            benchmark::DoNotOptimize(pairs.space->distance(pairs.a[i], pairs.b[i]));
+            i = (i + 1) & 63;  // 64 pairs: always in the memo after the first pass
         }
         state.SetItemsProcessed(state.iterations());
     }
@@ -147,6 +188,10 @@ BENCHMARK_TEMPLATE(Distance, ob::DubinsStateSpace)->Name("distance/dubins/ompl")
 BENCHMARK_TEMPLATE(Distance, kinosteer::DubinsStateSpace)->Name("distance/dubins/kinosteer");
 BENCHMARK_TEMPLATE(Distance, ob::ReedsSheppStateSpace)->Name("distance/reeds_shepp/ompl");
 BENCHMARK_TEMPLATE(Distance, kinosteer::ReedsSheppStateSpace)->Name("distance/reeds_shepp/kinosteer");
+BENCHMARK_TEMPLATE(DistanceMemoMiss, kinosteer::DubinsStateSpace)->Name("distance/dubins/kinosteer_memo_miss");
+BENCHMARK_TEMPLATE(DistanceMemoMiss, kinosteer::ReedsSheppStateSpace)->Name("distance/reeds_shepp/kinosteer_memo_miss");
+BENCHMARK_TEMPLATE(DistanceMemoHit, kinosteer::DubinsStateSpace)->Name("distance/dubins/kinosteer_memo_hit");
+BENCHMARK_TEMPLATE(DistanceMemoHit, kinosteer::ReedsSheppStateSpace)->Name("distance/reeds_shepp/kinosteer_memo_hit");
 BENCHMARK_TEMPLATE(Interpolate, ob::DubinsStateSpace)->Name("interpolate/dubins/ompl");
 BENCHMARK_TEMPLATE(Interpolate, kinosteer::DubinsStateSpace)->Name("interpolate/dubins/kinosteer");
 BENCHMARK_TEMPLATE(Interpolate, ob::ReedsSheppStateSpace)->Name("interpolate/reeds_shepp/ompl");

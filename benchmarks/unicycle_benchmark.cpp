@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <random>
+#include <type_traits>
 #include <vector>
 
 #include "kinosteer/steering/Angle.h"
@@ -145,6 +146,9 @@ namespace
     template <class Space>
     void distanceLoop(benchmark::State &state, const std::shared_ptr<Space> &space)
     {
+        // The solver's time: the pairs repeat, so the distance memo would answer them.
+        if constexpr (std::is_base_of_v<kinosteer::SE2SteeringStateSpace<kinosteer::UnicycleSinusoidSteering>, Space>)
+            space->setDistanceMemo(false);
         const Pairs &p = pairs();
         std::vector<ompl::base::State *> a, b;
         for (std::size_t i = 0; i < kPairs; ++i)

@@ -27,9 +27,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 #include <utility>
 
+#include "kinosteer/ompl/DistanceMemo.h"
 #include "kinosteer/steering/Angle.h"
 #include "kinosteer/steering/Pose2.h"
 
@@ -119,13 +121,20 @@ namespace kinosteer
             return steering_.solve(poseOf(from), poseOf(to));
         }
 
+        /// The steering cost from @p s1 to @p s2; a repeat of a recent question on the same
+        /// thread is answered from the distance memo (DistanceMemo.h) with the same value.
         double distance(const ompl::base::State *s1, const ompl::base::State *s2) const override
         {
-            if constexpr (detail::HasDirectCost<Steering>::value)
-                return steering_.cost(poseOf(s1), poseOf(s2));
-            else
-                return steering_.cost(path(s1, s2));
+            const Pose2 a = poseOf(s1), b = poseOf(s2);
+            if (!memo_)
+                return solveCost(a, b);
+            return detail::DistanceMemo::get(memoOwner_, a, b, [&] { return solveCost(a, b); });
         }
+
+        /// Turns the distance memo off (on by default), e.g. to time the solver alone.
+        void setDistanceMemo(bool on) { memo_ = on; }
+        /// Whether distance() uses the memo.
+        bool distanceMemo() const { return memo_; }
 
         void interpolate(const ompl::base::State *from, const ompl::base::State *to, double t,
                          ompl::base::State *state) const override
@@ -213,7 +222,19 @@ namespace kinosteer
     protected:
         Steering steering_;
 
+        /// The cost without the memo.
+        double solveCost(const Pose2 &a, const Pose2 &b) const
+        {
+            if constexpr (detail::HasDirectCost<Steering>::value)
+                return steering_.cost(a, b);
+            else
+                return steering_.cost(steering_.solve(a, b));
+        }
+
     private:
+        std::uint64_t memoOwner_{detail::DistanceMemo::newOwner()};
+        bool memo_{true};
+
         /// The rule of validSegmentCount() for a path whose end points are @p chord metres
         /// and @p headingChange radians apart.
         unsigned int segmentCount(const Path &p, double chord, double headingChange) const

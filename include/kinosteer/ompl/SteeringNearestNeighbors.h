@@ -708,7 +708,10 @@ namespace kinosteer
         /// solved in that order while the bound stays below the k-th distance.
         /// A radius query solves every element whose bound is within the radius, ring by
         /// ring. With a forward-only Dubins cost whose argument order is known, the directed
-        /// bound replaces the symmetric one.
+        /// bound is used too: in full for the elements of step (1), and in steps (3)–(4) only
+        /// when a candidate (kept and ordered by the cheaper symmetric bound) is reached, as
+        /// far as it decides against the k-th distance (computing it for every kept element
+        /// cost more than the solves it saved).
         void search(const T &data, std::size_t k, double radius, std::vector<std::pair<double, std::size_t>> &out) const
         {
             out.clear();
