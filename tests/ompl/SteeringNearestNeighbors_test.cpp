@@ -239,14 +239,14 @@ TEST(SteeringNearestNeighbors, MatchesBruteForceBothArgumentOrders)
 // The directed bound of the forward-only Dubins cost is a lower bound of the exact Dubins
 // length a → b: random pairs, and pairs whose positions lie on and just off the turning
 // circles of either pose (where the point reach switches between CS and CC), straight ahead
-// and behind, at several turning radii; and fastAtan2 is within its stated error.
+// and behind, at several turning radii; and coarseAtan2 is within its stated error.
 TEST(SteeringNearestNeighbors, DirectedDubinsBoundIsALowerBound)
 {
     using kinosteer::SteeringNeighborBound;
     const std::uint64_t seed = kinosteer::test::seed(1812);
     std::mt19937_64 rng(seed);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
-    // fastAtan2 against std::atan2 on a dense set of directions and magnitudes.
+    // coarseAtan2 against std::atan2 on a dense set of directions and magnitudes.
     double worst = 0.0;
     const int directions = static_cast<int>(kinosteer::test::scaled(2000000));
     for (int i = 0; i < directions; ++i)
@@ -254,10 +254,10 @@ TEST(SteeringNearestNeighbors, DirectedDubinsBoundIsALowerBound)
         const double a = -kinosteer::kPi + 2.0 * kinosteer::kPi * (i + 0.5) / directions;
         const double r = std::exp(8.0 * u(rng));
         const double y = r * std::sin(a), x = r * std::cos(a);
-        worst = std::max(worst, std::fabs(SteeringNeighborBound::fastAtan2(y, x) - std::atan2(y, x)));
+        worst = std::max(worst, std::fabs(SteeringNeighborBound::coarseAtan2(y, x) - std::atan2(y, x)));
     }
     EXPECT_LT(worst, 0.1 * SteeringNeighborBound::kAtanError) << "seed " << seed;
-    EXPECT_EQ(SteeringNeighborBound::fastAtan2(0.0, 0.0), 0.0);
+    EXPECT_EQ(SteeringNeighborBound::coarseAtan2(0.0, 0.0), 0.0);
 
     std::size_t cases = 0, tight = 0;
     for (double rho : {0.05, 1.0, 2.5, 40.0})

@@ -258,7 +258,7 @@ namespace kinosteer
         /// path is an arc and a tangent segment, CS (Bui, Souères, Boissonnat and Laumond 1994,
         /// "Shortest path synthesis for Dubins non-holonomic robot"): R = min over the two turn
         /// directions of ρα + √(d² − ρ²), d the distance from the circle's centre and α the arc
-        /// to the tangent point (α from fastAtan2, less its error). Inside a disc (a CC path
+        /// to the tangent point (α from coarseAtan2, less its error). Inside a disc (a CC path
         /// there) it returns 0: the caller's other bounds hold. The turn away from the point
         /// is evaluated only when the turn towards it exceeds a finite @p enough (else R ≤ enough,
         /// and 0 is returned).
@@ -289,7 +289,7 @@ namespace kinosteer
             // The tangent point's angle on the circle is angle(c) − atan2(t, ρ); the start point
             // is at −π/2 and the car turns counter-clockwise: α = angle(i·c·(ρ − i t)) mod 2π.
             const double re = cx * rho + cy * t, im = cy * rho - cx * t;  // c·(ρ − i t)
-            const double a = fastAtan2(re, -im);                          // times i
+            const double a = coarseAtan2(re, -im);                          // times i
             // The least α in [0, 2π) within kAtanError of a: near 0 from below it may be just
             // above 0 (then 0, not ~2π).
             double alpha;
@@ -300,13 +300,15 @@ namespace kinosteer
             return rho * alpha + t;
         }
 
-        /// Largest error of fastAtan2, rad (its polynomial's error is below 1e-5; the test
+        /// Largest error of coarseAtan2, rad (its polynomial's error is below 1e-5; the test
         /// checks it against std::atan2 with a margin).
         static constexpr double kAtanError = 1e-4;
 
         /// atan2(y, x) in [−π, π] to within kAtanError: a degree-11 odd minimax polynomial of
-        /// atan on [−1, 1] with octant reduction (no libm call).
-        static double fastAtan2(double y, double x)
+        /// atan on [−1, 1] with octant reduction (no libm call). Coarse on purpose: the bound
+        /// subtracts its error. (The solvers' accurate fastAtan2 is in the library's private
+        /// src/detail/FastMath.h, which an installed header cannot include.)
+        static double coarseAtan2(double y, double x)
         {
             const double ax = std::fabs(x), ay = std::fabs(y);
             const double mx = std::max(ax, ay), mn = std::min(ax, ay);
